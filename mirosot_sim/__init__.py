@@ -1,0 +1,1 @@
+"""mirosot-sim: a pymunk MiroSot robot-soccer simulator."""

@@ -1,0 +1,1 @@
+"""Path planners and the wheel-speed controller for two-wheeled soccer robots (numpy only)."""
