@@ -1,1 +1,10 @@
 """mirosot-sim: a pymunk MiroSot robot-soccer simulator."""
+
+from mirosot_sim.config import ConfigError, load_league
+from mirosot_sim.physics import RobotSpec, World
+from mirosot_sim.pitch import Pitch
+from mirosot_sim.state import TEAMS, WorldState
+
+__version__ = "0.1.0"
+
+__all__ = ["TEAMS", "ConfigError", "Pitch", "RobotSpec", "World", "WorldState", "load_league"]

@@ -1,0 +1,27 @@
+"""Configs: TOML files loaded into frozen, typed, range-checked objects."""
+
+from mirosot_sim.config.fields import ConfigError
+from mirosot_sim.config.loader import available, config_dir, load_league
+from mirosot_sim.config.schema import (
+    GRAVITY,
+    BallConfig,
+    LeagueConfig,
+    PhysicsConfig,
+    PitchConfig,
+    RobotConfig,
+    RulesConfig,
+)
+
+__all__ = [
+    "GRAVITY",
+    "BallConfig",
+    "ConfigError",
+    "LeagueConfig",
+    "PhysicsConfig",
+    "PitchConfig",
+    "RobotConfig",
+    "RulesConfig",
+    "available",
+    "config_dir",
+    "load_league",
+]

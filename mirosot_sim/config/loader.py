@@ -1,0 +1,131 @@
+"""Find and read the TOML configs: leagues, robots, balls."""
+
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+from pathlib import Path
+from typing import Any
+
+from mirosot_sim.config.fields import ConfigError, from_table
+from mirosot_sim.config.schema import BallConfig, LeagueConfig, RobotConfig
+
+
+def config_dir() -> Path:
+    """The ``configs/`` folder: packaged beside the code, or the source checkout's."""
+    here = Path(__file__).resolve().parent.parent
+    for candidate in (here / "configs", here.parent / "configs"):
+        if (candidate / "leagues").is_dir():
+            return candidate
+    raise FileNotFoundError(f"no configs/ folder beside {here}")
+
+
+def available(kind: str) -> list[str]:
+    """Names of the shipped configs of one kind (``leagues``, ``robots``, ``balls``)."""
+    return sorted(p.stem for p in (config_dir() / kind).glob("*.toml"))
+
+
+def read_toml(path: Path) -> dict[str, Any]:
+    """Parse a TOML file; a syntax error names the file."""
+    try:
+        with open(path, "rb") as fh:
+            return tomllib.load(fh)
+    except FileNotFoundError:
+        raise ConfigError(f"{path}: no such config file") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{path}: not valid TOML: {exc}") from None
+
+
+def _resolve(kind: str, ref: str | Path, relative_to: Path | None = None) -> Path:
+    ref_s = str(ref)
+    if ref_s.endswith(".toml") or "/" in ref_s or "\\" in ref_s:
+        path = Path(ref_s)
+        if not path.is_absolute() and relative_to is not None and not path.exists():
+            path = relative_to / path
+        return path
+    path = config_dir() / kind / f"{ref_s}.toml"
+    if not path.exists():
+        names = ", ".join(available(kind))
+        raise ConfigError(f"unknown {kind[:-1]} '{ref_s}'; available: {names} (or a .toml path)")
+    return path
+
+
+def _part(cls: type, kind: str, raw: Any, league_path: Path, key: str):
+    if isinstance(raw, dict):
+        return from_table(cls, raw, league_path, key + ".")
+    if not isinstance(raw, str) or not raw:
+        raise ConfigError(
+            f"{league_path}: key '{key}' must be a {kind[:-1]} name, a .toml path or a table, "
+            f"got {raw!r}"
+        )
+    path = _resolve(kind, raw, league_path.parent)
+    obj = from_table(cls, read_toml(path), path)
+    return dataclasses.replace(obj, name=path.stem)
+
+
+def load_league(league: str | Path) -> LeagueConfig:
+    """Load a league by shipped name (``middle``, ``small``) or TOML path."""
+    path = _resolve("leagues", league)
+    table = dict(read_toml(path))
+    parts = {}
+    for key, cls, kind in (("robot", RobotConfig, "robots"), ("ball", BallConfig, "balls")):
+        if key in table:
+            parts[key] = _part(cls, kind, table.pop(key), path, key)
+    table["name"] = table.get("name", path.stem)
+    cfg = from_table(LeagueConfig, table, path)
+    cfg = dataclasses.replace(cfg, source=path, **parts)
+    check_league(cfg, path)
+    return cfg
+
+
+def check_league(cfg: LeagueConfig, path: Path | str) -> None:
+    """Cross-field checks that a single key's range cannot express."""
+    p, r = cfg.pitch, cfg.robot
+    rules = [
+        (
+            "pitch.goal_width_cm",
+            p.goal_width_cm < p.height_cm - 2 * p.corner_cm,
+            f"less than height_cm - 2 * corner_cm = {p.height_cm - 2 * p.corner_cm:g}",
+        ),
+        (
+            "pitch.goal_area_width_cm",
+            p.goal_width_cm <= p.goal_area_width_cm < p.height_cm,
+            f"between goal_width_cm ({p.goal_width_cm:g}) and height_cm ({p.height_cm:g})",
+        ),
+        (
+            "pitch.penalty_area_width_cm",
+            p.goal_area_width_cm <= p.penalty_area_width_cm < p.height_cm,
+            f"between goal_area_width_cm ({p.goal_area_width_cm:g}) and height_cm",
+        ),
+        (
+            "pitch.penalty_area_depth_cm",
+            p.goal_area_depth_cm <= p.penalty_area_depth_cm < p.width_cm / 2,
+            f"between goal_area_depth_cm ({p.goal_area_depth_cm:g}) and width_cm / 2",
+        ),
+        (
+            "pitch.centre_circle_radius_cm",
+            p.centre_circle_radius_cm < p.height_cm / 2,
+            "less than height_cm / 2",
+        ),
+        (
+            "pitch.free_ball_from_goal_line_cm",
+            p.free_ball_from_goal_line_cm < p.width_cm / 2,
+            "less than width_cm / 2",
+        ),
+        (
+            "pitch.free_ball_from_side_cm",
+            p.free_ball_from_side_cm < p.height_cm / 2,
+            "less than height_cm / 2",
+        ),
+        ("robot.axle_length_cm", r.axle_length_cm <= r.size_cm, f"at most size_cm ({r.size_cm:g})"),
+        (
+            "robot.wheel_radius_cm",
+            r.wheel_radius_cm <= r.size_cm / 2,
+            f"at most size_cm / 2 ({r.size_cm / 2:g})",
+        ),
+    ]
+    for key, ok, allowed in rules:
+        if not ok:
+            section, name = key.split(".")
+            value = getattr(getattr(cfg, section), name)
+            raise ConfigError(f"{path}: key '{key}' must be {allowed}, got {value!r}")

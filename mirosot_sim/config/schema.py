@@ -1,0 +1,97 @@
+"""Frozen config objects. Keys spell their unit where it is not SI (``_cm``, ``_mm``)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from mirosot_sim.config.fields import num
+
+GRAVITY = 9.81  # m/s^2
+
+
+@dataclass(frozen=True)
+class PitchConfig:
+    """FIRA MiroSot pitch geometry, Law 1 (centimetres as in the laws)."""
+
+    width_cm: float = num(220.0, 50.0, 1000.0)  # goal line to goal line (x)
+    height_cm: float = num(180.0, 50.0, 1000.0)  # side wall to side wall (y)
+    wall_height_cm: float = num(5.0, 1.0, 50.0)
+    wall_thickness_cm: float = num(2.5, 0.5, 20.0)
+    corner_cm: float = num(7.0, 0.0, 30.0)  # legs of the corner triangles
+    goal_width_cm: float = num(40.0, 5.0, 200.0)
+    goal_depth_cm: float = num(15.0, 1.0, 50.0)
+    goal_wall_elasticity: float = num(0.3, 0.0, 1.0)  # inside the goal box (padded back)
+    goal_area_width_cm: float = num(50.0, 5.0, 300.0)
+    goal_area_depth_cm: float = num(15.0, 1.0, 100.0)
+    penalty_area_width_cm: float = num(80.0, 5.0, 400.0)
+    penalty_area_depth_cm: float = num(35.0, 1.0, 200.0)
+    penalty_arc_width_cm: float = num(25.0, 0.0, 200.0)
+    penalty_arc_depth_cm: float = num(5.0, 0.0, 100.0)
+    centre_circle_radius_cm: float = num(25.0, 1.0, 200.0)
+    free_ball_from_goal_line_cm: float = num(55.0, 1.0, 500.0)
+    free_ball_from_side_cm: float = num(30.0, 1.0, 500.0)
+    penalty_spot_from_goal_line_cm: float = num(37.5, 1.0, 500.0)
+
+
+@dataclass(frozen=True)
+class RobotConfig:
+    """A two-wheeled MiroSot robot: body, wheels, motors and floor contact."""
+
+    name: str = "mirosot"
+    mass_kg: float = num(0.55, 0.05, 5.0)
+    size_cm: float = num(7.5, 2.0, 7.5)  # Law 2: at most a 7.5 cm cube
+    wheel_radius_cm: float = num(2.5, 0.5, 5.0)
+    axle_length_cm: float = num(6.6, 1.0, 7.5)  # distance between the wheel contact points
+    max_wheel_speed_rad_s: float = num(80.0, 1.0, 1000.0)  # set-points are clipped to this
+    motor_time_constant_s: float = num(0.03, 0.001, 1.0)  # first-order speed loop
+    max_wheel_accel_rad_s2: float = num(240.0, 1.0, 10000.0)  # torque limit, unloaded
+    wheel_friction: float = num(0.9, 0.05, 3.0)  # tyre-floor coefficient (friction circle)
+    rolling_resistance: float = num(0.02, 0.0, 0.5)  # coefficient: deceleration = c * g
+    elasticity: float = num(0.4, 0.0, 1.0)
+    contact_friction: float = num(0.3, 0.0, 2.0)  # body against body or wall
+
+
+@dataclass(frozen=True)
+class BallConfig:
+    """The orange golf ball, Law 1."""
+
+    name: str = "golf"
+    diameter_mm: float = num(42.7, 10.0, 200.0)
+    mass_kg: float = num(0.046, 0.001, 2.0)
+    rolling_resistance: float = num(0.06, 0.0, 1.0)  # deceleration = c * g
+    wall_restitution: float = num(0.7, 0.0, 1.0)  # against the side walls
+    contact_friction: float = num(0.1, 0.0, 2.0)
+
+
+@dataclass(frozen=True)
+class PhysicsConfig:
+    """Rates and solver settings."""
+
+    control_hz: float = num(60.0, 1.0, 1000.0)
+    substeps: int = num(8, 1, 100)
+    solver_iterations: int = num(10, 1, 100)
+    collision_slop_mm: float = num(0.5, 0.0, 10.0)
+
+
+@dataclass(frozen=True)
+class RulesConfig:
+    """Match rules (the referee reads these)."""
+
+    half_seconds: float = num(300.0, 1.0, 3600.0)
+    halves: int = num(2, 1, 4)
+    stalemate_seconds: float = num(10.0, 0.5, 120.0)
+
+
+@dataclass(frozen=True)
+class LeagueConfig:
+    """A league: pitch, team size, rules, physics and the robot and ball it plays with."""
+
+    name: str
+    team_size: int = num(5, 0, 11)
+    robot: RobotConfig = field(default_factory=RobotConfig)
+    ball: BallConfig = field(default_factory=BallConfig)
+    pitch: PitchConfig = field(default_factory=PitchConfig)
+    rules: RulesConfig = field(default_factory=RulesConfig)
+    physics: PhysicsConfig = field(default_factory=PhysicsConfig)
+    source: Path | None = None

@@ -1,0 +1,86 @@
+"""Wheel-force differential drive: robot constants and the per-substep motor model.
+
+Each wheel is a speed-controlled motor (first-order loop with a torque limit). Its rim
+speed drives the velocity of a kinematic "floor" body pinned to the wheel's contact
+point by a pivot joint whose ``max_force`` is the tyre's friction limit μ·m·g/2. The
+solver then applies traction and side grip at the contact point, together, inside one
+friction circle: the nonholonomic constraint (paper eq. 12) holds until the robot is
+pushed harder than the floor can hold, and then it skids.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from mirosot_sim.config.schema import GRAVITY, RobotConfig
+
+CM = 0.01
+
+
+@dataclass(frozen=True)
+class RobotSpec:
+    """A robot's constants in SI units (m, kg, rad/s)."""
+
+    mass: float
+    size: float  # side of the square body
+    wheel_radius: float
+    axle_length: float  # distance between the two wheel contact points
+    max_wheel_speed: float  # rad/s; set-points are clipped to ±this
+    motor_time_constant: float  # s
+    max_wheel_accel: float  # rad/s², unloaded torque limit
+    wheel_friction: float  # μ of each tyre on the floor
+    rolling_resistance: float  # deceleration = c·g
+    elasticity: float
+    contact_friction: float
+
+    @classmethod
+    def from_config(cls, cfg: RobotConfig) -> RobotSpec:
+        return cls(
+            mass=cfg.mass_kg,
+            size=cfg.size_cm * CM,
+            wheel_radius=cfg.wheel_radius_cm * CM,
+            axle_length=cfg.axle_length_cm * CM,
+            max_wheel_speed=cfg.max_wheel_speed_rad_s,
+            motor_time_constant=cfg.motor_time_constant_s,
+            max_wheel_accel=cfg.max_wheel_accel_rad_s2,
+            wheel_friction=cfg.wheel_friction,
+            rolling_resistance=cfg.rolling_resistance,
+            elasticity=cfg.elasticity,
+            contact_friction=cfg.contact_friction,
+        )
+
+    @property
+    def max_speed(self) -> float:
+        """Top forward speed, m/s."""
+        return self.max_wheel_speed * self.wheel_radius
+
+    @property
+    def radius(self) -> float:
+        """Bounding-circle radius of the square body, m."""
+        return self.size * math.sqrt(0.5)
+
+    @property
+    def grip_force(self) -> float:
+        """Friction limit of one wheel, N (the weight is shared by the two wheels)."""
+        return self.wheel_friction * self.mass * GRAVITY / 2
+
+    @property
+    def max_accel(self) -> float:
+        """Straight-line acceleration limit, m/s²: the motors' or the floor's, whichever is less."""
+        return min(self.max_wheel_accel * self.wheel_radius, self.wheel_friction * GRAVITY)
+
+
+def motor_step(wheel: np.ndarray, command: np.ndarray, spec: RobotSpec, dt: float) -> None:
+    """Advance wheel speeds (N, 2) rad/s towards ``command`` over ``dt`` s, in place.
+
+    Exact first-order response, rate-limited by the motor's torque limit.
+    """
+    gain = -math.expm1(-dt / spec.motor_time_constant)
+    step = command - wheel
+    step *= gain
+    limit = spec.max_wheel_accel * dt
+    np.clip(step, -limit, limit, out=step)
+    wheel += step

@@ -1,0 +1,346 @@
+"""The pymunk world: pitch walls, the ball and wheel-force driven robots."""
+
+from __future__ import annotations
+
+import copy
+import math
+import numbers
+import pickle
+from pathlib import Path
+
+import numpy as np
+import pymunk
+import pymunk.batch as pb
+
+from mirosot_sim.config import GRAVITY, LeagueConfig, load_league
+from mirosot_sim.formation import kickoff_formation
+from mirosot_sim.physics.drive import RobotSpec, motor_step
+from mirosot_sim.pitch import Pitch
+from mirosot_sim.state import TEAMS, WorldState, wrap_angle
+
+# wall blocks reach this far outside the field so that nothing fast passes through them
+_COLLISION_THICKNESS = 0.10  # m
+
+_STATE_FIELDS = (
+    pb.BodyFields.POSITION
+    | pb.BodyFields.ANGLE
+    | pb.BodyFields.VELOCITY
+    | pb.BodyFields.ANGULAR_VELOCITY
+)
+
+# shape collision types, for whoever wants to listen to contacts
+BALL, ROBOT, WALL, GOAL_BACK = 1, 2, 3, 4
+
+
+class World:
+    """A MiroSot pitch with a ball and two teams of two-wheeled robots.
+
+    Units are SI; the origin is the centre spot; blue defends -x. Robots are driven
+    only through wheel-speed set-points (rad/s), which the motor model tracks.
+    """
+
+    def __init__(self, league: LeagueConfig, blue: int | None = None, yellow: int | None = None):
+        self.league = league
+        self.pitch = Pitch.from_config(league.pitch)
+        self.robot = RobotSpec.from_config(league.robot)
+        sizes = {}
+        for team, n in (("blue", blue), ("yellow", yellow)):
+            n = league.team_size if n is None else n
+            if isinstance(n, bool) or not isinstance(n, numbers.Integral) or not 0 <= n <= 11:
+                raise ValueError(f"team size for {team} must be an integer in 0..11, got {n!r}")
+            sizes[team] = int(n)
+        self.team_sizes: dict[str, int] = sizes
+        self.n_robots = sizes["blue"] + sizes["yellow"]
+        phys = league.physics
+        self.control_dt = 1.0 / phys.control_hz
+        self.substeps = phys.substeps
+        self.dt = self.control_dt / phys.substeps
+        self.ball_radius = league.ball.diameter_mm / 2000.0
+        self._offset = {"blue": 0, "yellow": sizes["blue"]}
+        self._build()
+        self.reset()
+
+    @classmethod
+    def from_config(
+        cls,
+        league: str | Path | LeagueConfig = "middle",
+        blue: int | None = None,
+        yellow: int | None = None,
+    ) -> World:
+        """A world for a league name (``middle``, ``small``), a league TOML path or config.
+
+        ``blue`` / ``yellow`` override the league's team size (0 allowed).
+        """
+        cfg = league if isinstance(league, LeagueConfig) else load_league(league)
+        return cls(cfg, blue=blue, yellow=yellow)
+
+    # --- construction ------------------------------------------------------------------
+
+    def _build(self) -> None:
+        lg, spec, n = self.league, self.robot, self.n_robots
+        space = pymunk.Space()
+        space.iterations = lg.physics.solver_iterations
+        space.collision_slop = lg.physics.collision_slop_mm / 1000.0
+        space.collision_persistence = 1  # 0 would switch collisions off in pymunk 7.3
+        space.sleep_time_threshold = math.inf
+        for kind, poly in self.pitch.wall_blocks(_COLLISION_THICKNESS):
+            shape = pymunk.Poly(space.static_body, [tuple(p) for p in poly])
+            shape.elasticity = 1.0 if kind == "wall" else lg.pitch.goal_wall_elasticity
+            shape.friction = 1.0
+            shape.collision_type = WALL if kind == "wall" else GOAL_BACK
+            space.add(shape)
+        for tri in self.pitch.corner_triangles():
+            shape = pymunk.Poly(space.static_body, [tuple(p) for p in tri])
+            shape.elasticity, shape.friction, shape.collision_type = 1.0, 1.0, WALL
+            space.add(shape)
+
+        ball = pymunk.Body(lg.ball.mass_kg, math.inf)  # its spin plays no part in 2D
+        bshape = pymunk.Circle(ball, self.ball_radius)
+        bshape.elasticity = lg.ball.wall_restitution
+        bshape.friction = lg.ball.contact_friction
+        bshape.collision_type = BALL
+        space.add(ball, bshape)
+
+        robots, wheels, joints = [], [], []
+        moment = pymunk.moment_for_box(spec.mass, (spec.size, spec.size))
+        for _ in range(n):
+            body = pymunk.Body(spec.mass, moment)
+            shape = pymunk.Poly.create_box(body, (spec.size, spec.size))
+            shape.elasticity = spec.elasticity
+            shape.friction = spec.contact_friction
+            shape.collision_type = ROBOT
+            space.add(body, shape)
+            robots.append(body)
+        for body in robots:
+            for side in (1.0, -1.0):  # left wheel at +y in the robot frame, then right
+                floor = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+                joint = pymunk.PivotJoint(body, floor, (0.0, side * spec.axle_length / 2), (0, 0))
+                joint.max_bias = 0.0  # a velocity constraint only: no positional pull
+                joint.max_force = spec.grip_force
+                joint.collide_bodies = False
+                space.add(floor, joint)
+                wheels.append(floor)
+                joints.append(joint)
+        self.space, self._ball, self._robots = space, ball, robots
+        self._floors, self._joints = wheels, joints
+        self._wheel = np.zeros((n, 2))  # actual wheel speeds [left, right], rad/s
+        self._cmd = np.zeros((n, 2))  # set-points, rad/s
+        self.t, self.frame = 0.0, 0
+        self._bind_buffers()
+
+    def _bind_buffers(self) -> None:
+        """Batch buffers and their numpy views; body order: ball, robots, floors, static."""
+        n = self.n_robots
+        order = [self._ball.id] + [b.id for b in self._robots] + [f.id for f in self._floors]
+        ids = pb.Buffer()
+        pb.get_space_bodies(self.space, pb.BodyFields.BODY_ID, ids)
+        got = list(memoryview(ids.int_buf()).cast("P"))
+        if got[: len(order)] != order or len(got) != len(order) + 1:
+            raise RuntimeError("pymunk body order is not the one the batch buffers assume")
+        nb = len(got)
+        self._get = pb.Buffer()
+        self._vel = np.zeros((nb, 2))
+        self._set = pb.Buffer()
+        self._set.set_float_buf(self._vel.reshape(-1))
+        self._floor_vel = self._vel[1 + n : 1 + 3 * n].reshape(n, 2, 2)  # [robot, wheel, xy]
+        self._cs = np.zeros((n, 2))
+        rr = np.full(1 + n, self.league.robot.rolling_resistance * GRAVITY)
+        rr[0] = self.league.ball.rolling_resistance * GRAVITY
+        self._rr_decel = rr  # m/s², ball first
+        self._refresh()
+
+    def _refresh(self) -> None:
+        """Read every body's state into ``self._snap`` (nb, 6) [x, y, a, vx, vy, ω]."""
+        self._get.clear()
+        pb.get_space_bodies(self.space, _STATE_FIELDS, self._get)
+        self._snap = np.frombuffer(self._get.float_buf()).reshape(-1, 6)
+
+    # --- set-up ------------------------------------------------------------------------
+
+    def reset(self, seed: int | None = None) -> WorldState:
+        """Kick-off formation, ball on the centre spot, motors stopped, clock at 0.
+
+        The physics has no randomness; ``seed`` seeds ``self.np_random`` for callers.
+        """
+        self.np_random = np.random.default_rng(seed)
+        self.t, self.frame = 0.0, 0
+        for team, side in (("blue", -1), ("yellow", 1)):
+            poses = kickoff_formation(self.pitch, self.team_sizes[team], side)
+            for i, (x, y, th) in enumerate(poses):
+                self._place(self._offset[team] + i, x, y, th)
+        self._ball.position = (0.0, 0.0)
+        self._ball.velocity = (0.0, 0.0)
+        self._refresh()
+        return self.state()
+
+    def _index(self, team: str, index: int) -> int:
+        if team not in self._offset:
+            raise ValueError(f"unknown team {team!r}; teams are 'blue' and 'yellow'")
+        n = self.team_sizes[team]
+        if (
+            isinstance(index, bool)
+            or not isinstance(index, numbers.Integral)
+            or not (0 <= index < n)
+        ):
+            raise ValueError(f"no robot {team} {index!r}: {team} has robots 0..{n - 1}")
+        return self._offset[team] + int(index)
+
+    def _check_finite(self, what: str, **values: float) -> None:
+        for key, v in values.items():
+            if isinstance(v, bool) or not isinstance(v, numbers.Real) or not math.isfinite(v):
+                raise ValueError(f"{what}: {key} must be a finite number, got {v!r}")
+
+    def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
+        """Put the ball at (x, y) m with velocity (vx, vy) m/s."""
+        self._check_finite("place_ball", x=x, y=y, vx=vx, vy=vy)
+        if not self.pitch.is_inside_playable(np.array([x, y]), self.ball_radius * 0.999):
+            raise ValueError(f"place_ball: ({x}, {y}) is not inside the pitch or a goal")
+        self._ball.position = (float(x), float(y))
+        self._ball.velocity = (float(vx), float(vy))
+        self._refresh()
+
+    def place_robot(self, team: str, index: int, x: float, y: float, theta: float) -> None:
+        """Put a robot at (x, y) m facing θ rad, at rest with its motors stopped."""
+        i = self._index(team, index)
+        self._check_finite(f"place_robot {team} {index}", x=x, y=y, theta=theta)
+        if not self.pitch.is_inside_playable(np.array([x, y]), self.robot.size / 2 * 0.999):
+            raise ValueError(f"place_robot {team} {index}: ({x}, {y}) is not inside the pitch")
+        self._place(i, float(x), float(y), float(theta))
+        self._refresh()
+
+    def _place(self, i: int, x: float, y: float, theta: float) -> None:
+        body = self._robots[i]
+        body.position, body.angle = (x, y), theta
+        body.velocity, body.angular_velocity = (0.0, 0.0), 0.0
+        for k in (2 * i, 2 * i + 1):
+            self._floors[k].position = body.local_to_world(self._joints[k].anchor_a)
+            self._floors[k].velocity = (0.0, 0.0)
+        self._wheel[i] = 0.0
+        self._cmd[i] = 0.0
+
+    # --- control -----------------------------------------------------------------------
+
+    def set_wheel_speeds(self, team: str, index: int, left: float, right: float) -> None:
+        """Wheel-speed set-points in rad/s, held until changed; clipped to ±max_wheel_speed."""
+        i = self._index(team, index)
+        self._check_finite(f"robot {team} {index}", left=left, right=right)
+        m = self.robot.max_wheel_speed
+        self._cmd[i] = np.clip((left, right), -m, m)
+
+    def set_team_wheel_speeds(self, team: str, speeds: np.ndarray) -> None:
+        """All set-points of one team at once: (n, 2) [left, right] rad/s."""
+        if team not in self._offset:
+            raise ValueError(f"unknown team {team!r}; teams are 'blue' and 'yellow'")
+        n = self.team_sizes[team]
+        speeds = np.asarray(speeds, dtype=float)
+        if speeds.shape != (n, 2):
+            raise ValueError(f"{team} wheel speeds must have shape ({n}, 2), got {speeds.shape}")
+        bad = np.flatnonzero(~np.isfinite(speeds).all(axis=1))
+        if bad.size:
+            raise ValueError(
+                f"robot {team} {bad[0]}: wheel speeds must be finite, got {speeds[bad[0]].tolist()}"
+            )
+        o = self._offset[team]
+        m = self.robot.max_wheel_speed
+        np.clip(speeds, -m, m, out=self._cmd[o : o + n])
+
+    def set_all_wheel_speeds(self, speeds: np.ndarray) -> None:
+        """Set-points of every robot, blue first: (n_blue + n_yellow, 2) [left, right] rad/s."""
+        speeds = np.asarray(speeds, dtype=float)
+        if speeds.shape != (self.n_robots, 2):
+            raise ValueError(
+                f"wheel speeds must have shape ({self.n_robots}, 2), got {speeds.shape}"
+            )
+        nb = self.team_sizes["blue"]
+        if not np.isfinite(speeds).all():  # validate both teams before applying either
+            bad = int(np.flatnonzero(~np.isfinite(speeds).all(axis=1))[0])
+            team, idx = ("blue", bad) if bad < nb else ("yellow", bad - nb)
+            raise ValueError(
+                f"robot {team} {idx}: wheel speeds must be finite, got {speeds[bad].tolist()}"
+            )
+        m = self.robot.max_wheel_speed
+        np.clip(speeds, -m, m, out=self._cmd)
+
+    # --- stepping ----------------------------------------------------------------------
+
+    def step(self, frames: int = 1) -> None:
+        """Advance whole control frames of ``substeps`` fixed physics steps each.
+
+        The step never varies: pymunk warm-starts contacts with last step's impulse scaled
+        by the ratio of the steps but keeps the unscaled sum, so a changing step pumps
+        energy into a bouncing contact (a 2 m/s ball left a wall at 0.95 m/s, not 0.39).
+        """
+        if isinstance(frames, bool) or not isinstance(frames, numbers.Integral) or frames < 0:
+            raise ValueError(f"frames must be a whole number >= 0, got {frames!r}")
+        for _ in range(int(frames)):
+            self._substeps(self.substeps)
+        self.frame += int(frames)
+        self.t = self.frame * self.control_dt
+
+    def _substeps(self, k: int) -> None:
+        n, spec, dt = self.n_robots, self.robot, self.control_dt / k
+        r = spec.wheel_radius
+        space, space_step, setb, getb = self.space, self.space.step, self._set, self._get
+        vel, fvel, cs, wheel, cmd = self._vel, self._floor_vel, self._cs, self._wheel, self._cmd
+        rr = self._rr_decel * dt
+        get_bodies, set_bodies = pb.get_space_bodies, pb.set_space_bodies
+        vfield = pb.BodyFields.VELOCITY
+        moving = slice(0, 1 + n)
+        snap = self._snap
+        for _ in range(k):
+            motor_step(wheel, cmd, spec, dt)
+            # the heading at the end of the substep: the solved velocity then lies along the
+            # heading the body ends the step with, so eq. 12 holds exactly in a steady turn
+            heading = snap[1 : 1 + n, 2] + snap[1 : 1 + n, 5] * dt
+            np.cos(heading, out=cs[:, 0])
+            np.sin(heading, out=cs[:, 1])
+            np.multiply((wheel * r)[:, :, None], cs[:, None, :], out=fvel)
+            # rolling resistance: a constant deceleration that stops the body, never reverses it
+            v = snap[moving, 3:5]
+            speed = np.hypot(v[:, 0], v[:, 1])
+            keep = np.maximum(0.0, 1.0 - rr / np.maximum(speed, 1e-12))
+            np.multiply(v, keep[:, None], out=vel[moving])
+            set_bodies(space, vfield, setb)
+            space_step(dt)
+            getb.clear()
+            get_bodies(space, _STATE_FIELDS, getb)
+            snap = np.frombuffer(getb.float_buf()).reshape(-1, 6)
+        self._snap = snap
+
+    # --- reading -----------------------------------------------------------------------
+
+    def state(self) -> WorldState:
+        """A snapshot of the ball, the robots and their wheels (copies, read-only)."""
+        snap = self._snap
+        ball = snap[0, [0, 1, 3, 4]].copy()
+        rob = snap[1 : 1 + self.n_robots].copy()
+        rob[:, 2] = wrap_angle(rob[:, 2])
+        robots, wheels, cmds = {}, {}, {}
+        for team in TEAMS:
+            o, k = self._offset[team], self.team_sizes[team]
+            robots[team] = rob[o : o + k]
+            wheels[team] = self._wheel[o : o + k].copy()
+            cmds[team] = self._cmd[o : o + k].copy()
+        return WorldState(
+            t=self.t, frame=self.frame, ball=ball, robots=robots, wheels=wheels, commands=cmds
+        )
+
+    def copy(self) -> World:
+        """An independent world that continues bit-identically to this one.
+
+        pymunk's pickled spaces drop the solver's cached contact impulses, so a copy alone
+        would drift apart. Both this world and the copy are therefore re-seated from the same
+        pickled state: the two continue identically, and a run that copies at the same frames
+        is itself reproducible.
+        """
+        parts = (self.space, self._ball, self._robots, self._floors, self._joints)
+        blob = pickle.dumps(parts, protocol=pickle.HIGHEST_PROTOCOL)
+        new = copy.copy(self)
+        for world in (self, new):
+            world.space, world._ball, world._robots, world._floors, world._joints = pickle.loads(
+                blob
+            )
+            world._bind_buffers()
+        new._wheel, new._cmd = self._wheel.copy(), self._cmd.copy()
+        new.np_random = copy.deepcopy(self.np_random)
+        return new

@@ -1,0 +1,57 @@
+"""The world-state snapshot every consumer reads: numpy arrays, no pymunk objects."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+TEAMS = ("blue", "yellow")
+
+# columns of WorldState.robots[team]
+X, Y, THETA, VX, VY, OMEGA = range(6)
+
+
+def wrap_angle(a: np.ndarray | float) -> np.ndarray | float:
+    """Wrap radians to (-π, π]."""
+    w = np.pi - np.mod(np.pi - np.asarray(a, dtype=float), 2 * np.pi)
+    return float(w) if np.ndim(w) == 0 else w
+
+
+@dataclass(frozen=True)
+class WorldState:
+    """One instant of the match (SI units; arrays are read-only).
+
+    ``ball``: (4,) [x, y, vx, vy]; ``robots[team]``: (n, 6) [x, y, θ, vx, vy, ω];
+    ``wheels[team]``: (n, 2) [left, right] actual wheel speeds (rad/s);
+    ``commands[team]``: (n, 2) [left, right] wheel set-points (rad/s).
+    """
+
+    t: float
+    frame: int
+    ball: np.ndarray
+    robots: dict[str, np.ndarray]
+    wheels: dict[str, np.ndarray]
+    commands: dict[str, np.ndarray]
+    score: dict[str, int] = field(default_factory=lambda: {t: 0 for t in TEAMS})
+
+    def __post_init__(self) -> None:
+        arrays = [self.ball, *self.robots.values(), *self.wheels.values()]
+        for a in [*arrays, *self.commands.values()]:
+            a.flags.writeable = False
+
+    def team_size(self, team: str) -> int:
+        return self.robots[team].shape[0]
+
+    def all_robots(self) -> np.ndarray:
+        """(n_blue + n_yellow, 6), blue first."""
+        return np.concatenate([self.robots[t] for t in TEAMS])
+
+
+def robot_corners(robots: np.ndarray, size: float) -> np.ndarray:
+    """(n, 4, 2) corners of square robots of side ``size`` (m) from (n, ≥3) [x, y, θ] rows."""
+    h = size / 2
+    local = np.array([[h, h], [-h, h], [-h, -h], [h, -h]])
+    c, s = np.cos(robots[:, THETA]), np.sin(robots[:, THETA])
+    rot = np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)  # (n, 2, 2)
+    return robots[:, None, :2] + np.einsum("nij,kj->nki", rot, local)
