@@ -85,7 +85,6 @@ def test_a_thousand_shots_at_up_to_6_m_s_stay_on_the_pitch(empty):
 def test_shots_into_the_mouth_cross_the_line_and_stay_in_the_goal(empty, side):
     rng = np.random.default_rng(side + 5)
     p, rad = empty.pitch, empty.ball_radius
-    mouth = p.goal_box(side)
     for _ in range(40):
         start = np.array([side * rng.uniform(0.2, 0.8), rng.uniform(-0.5, 0.5)])
         aim = np.array([side * p.half_length, rng.uniform(-0.7, 0.7) * p.goal_half_width])
