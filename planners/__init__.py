@@ -1,1 +1,24 @@
-"""Path planners and the wheel-speed controller for two-wheeled soccer robots (numpy only)."""
+"""Path planners and the wheel-speed controller for MiroSot robots: numpy only.
+
+    from planners import get_planner
+    path = get_planner("bezier_like", lam=-0.8).plan((x, y, theta, v), (x, y, theta), obstacles)
+"""
+
+from .bezier_planner import BezierLikePlanner, BezierPlanner, PathBatch
+from .controller import ControllerConfig, WheelSpeedController
+from .kinematics import body_velocity, wheel_speeds
+from .path import Path
+from .registry import get_planner, list_planners
+
+__all__ = [
+    "BezierLikePlanner",
+    "BezierPlanner",
+    "ControllerConfig",
+    "Path",
+    "PathBatch",
+    "WheelSpeedController",
+    "body_velocity",
+    "get_planner",
+    "list_planners",
+    "wheel_speeds",
+]

@@ -1,0 +1,59 @@
+"""Input checks shared by all planners: every bad value raises ValueError naming it."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def _floats(value, name: str, size: int) -> tuple[float, ...]:
+    try:
+        arr = np.asarray(value, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name} must be {size} numbers, got {value!r}") from exc
+    if arr.shape[0] != size:
+        raise ValueError(f"{name} must have {size} values, got {value!r}")
+    out = tuple(float(x) for x in arr)
+    if not all(math.isfinite(x) for x in out):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return out
+
+
+def start_goal(start, goal) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """start = (x, y, theta, v) in m, rad, m/s; goal = (x, y, theta)."""
+    return _floats(start, "start (x, y, theta, v)", 4), _floats(goal, "goal (x, y, theta)", 3)
+
+
+def obstacles(obs, batch: int | None = None) -> np.ndarray:
+    """Obstacle centres as float64 ``(k, 2)`` (or ``(B, k, 2)`` when batch is given)."""
+    if obs is None:
+        obs = np.zeros((0, 2)) if batch is None else np.zeros((batch, 0, 2))
+    arr = np.asarray(obs, dtype=np.float64)
+    if batch is None:
+        if arr.size == 0:
+            arr = arr.reshape(0, 2)
+        if arr.ndim != 2 or arr.shape[1] != 2:
+            raise ValueError(f"obstacles must have shape (k, 2), got {arr.shape}")
+    else:
+        if arr.size == 0:
+            arr = arr.reshape(batch, 0, 2)
+        if arr.ndim == 2 and arr.shape[1] == 2:  # the same obstacles for every robot
+            arr = np.broadcast_to(arr, (batch, *arr.shape))
+        if arr.ndim != 3 or arr.shape[0] != batch or arr.shape[2] != 2:
+            raise ValueError(f"obstacles must have shape (B={batch}, k, 2), got {arr.shape}")
+    if not np.isfinite(arr).all():
+        raise ValueError(f"obstacles must be finite, got {arr[~np.isfinite(arr)][:3]!r}")
+    return arr
+
+
+def batch_arrays(starts, goals) -> tuple[np.ndarray, np.ndarray]:
+    s = np.asarray(starts, dtype=np.float64)
+    g = np.asarray(goals, dtype=np.float64)
+    if s.ndim != 2 or s.shape[1] != 4:
+        raise ValueError(f"starts must have shape (B, 4) = (x, y, theta, v), got {s.shape}")
+    if g.shape != (s.shape[0], 3):
+        raise ValueError(f"goals must have shape (B={s.shape[0]}, 3), got {g.shape}")
+    if not (np.isfinite(s).all() and np.isfinite(g).all()):
+        raise ValueError("starts and goals must be finite (found NaN or inf)")
+    return s, g

@@ -1,0 +1,99 @@
+"""The one path type every planner returns, so every planner is tracked the same way."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from .geometry import cumulative_length, discrete_curvature, segment_distances
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Path:
+    """A planned path sampled from start to goal (SI units unless the caller used others).
+
+    points (m, 2), s (m,) arc length from the start, curvature (m,) signed 1/m (CCW > 0),
+    heading (m,) tangent angle in rad; goal (3,) the requested pose (x, y, theta).
+    clear: the polyline keeps ``clearance`` from every obstacle; repaired: the planner had
+    to modify its first path; min_clearance: smallest obstacle distance (inf if none).
+    control_points: (n+1, 2) for Bézier-family paths, else None.
+    """
+
+    points: np.ndarray
+    s: np.ndarray
+    curvature: np.ndarray
+    heading: np.ndarray
+    goal: np.ndarray
+    clear: bool = True
+    repaired: bool = False
+    min_clearance: float = float("inf")
+    clearance: float = 0.0
+    control_points: np.ndarray | None = None
+    lam: float | None = None
+    planner: str = ""
+
+    @property
+    def length(self) -> float:
+        """Total arc length of the sampled polyline."""
+        return float(self.s[-1])
+
+    @property
+    def repair_succeeded(self) -> bool:
+        """True when a repair was needed and the repaired path is clear."""
+        return self.repaired and self.clear
+
+    @property
+    def min_turning_radius(self) -> float:
+        """1 / max|curvature| (inf for a straight path)."""
+        kmax = float(np.abs(self.curvature).max())
+        return float("inf") if kmax == 0.0 else 1.0 / kmax
+
+
+def clearance_report(points: np.ndarray, obstacles: np.ndarray, clearance: float):
+    """(clear, min_clearance) of one polyline (m, 2) against obstacles (k, 2)."""
+    if obstacles.shape[0] == 0:
+        return True, float("inf")
+    d = segment_distances(points[None], obstacles[None])[0][0]
+    dmin = float(d.min())
+    return dmin >= clearance, dmin
+
+
+def path_from_points(
+    points: np.ndarray,
+    goal: Sequence[float],
+    obstacles: np.ndarray,
+    clearance: float,
+    planner: str,
+    repaired: bool = False,
+) -> Path:
+    """Build a Path from a sampled polyline (field and straight planners)."""
+    points = np.ascontiguousarray(points, dtype=np.float64)
+    # Drop repeated points so tangents and curvature are defined; keep at least two.
+    if points.shape[0] > 2:
+        keep = np.ones(points.shape[0], bool)
+        keep[1:] = np.hypot(*np.diff(points, axis=0).T) > 1e-12
+        keep[-1] = True
+        points = points[keep]
+    if points.shape[0] == 1:
+        points = np.vstack([points, points])
+    goal_arr = np.asarray(goal, dtype=np.float64)
+    s = cumulative_length(points)
+    d = np.gradient(points, axis=0) if points.shape[0] > 2 else np.diff(points, axis=0)[[0, 0]]
+    heading = np.arctan2(d[:, 1], d[:, 0])
+    if s[-1] == 0.0:
+        heading = np.full(points.shape[0], goal_arr[2])
+    clear, dmin = clearance_report(points, obstacles, clearance)
+    return Path(
+        points=points,
+        s=s,
+        curvature=discrete_curvature(points),
+        heading=heading,
+        goal=goal_arr,
+        clear=clear,
+        repaired=repaired,
+        min_clearance=dmin,
+        clearance=clearance,
+        planner=planner,
+    )
