@@ -1,7 +1,7 @@
 """Path planners and the wheel-speed controller for MiroSot robots: numpy only.
 
-    from planners import get_planner
-    path = get_planner("bezier_like", lam=-0.8).plan((x, y, theta, v), (x, y, theta), obstacles)
+from planners import get_planner
+path = get_planner("bezier_like", lam=-0.8).plan((x, y, theta, v), (x, y, theta), obstacles)
 """
 
 from .bezier_planner import BezierLikePlanner, BezierPlanner, PathBatch

@@ -50,7 +50,9 @@ class APFPlanner(Planner):
                 rel = x - obs
                 d = np.hypot(rel[:, 0], rel[:, 1])
                 rho = np.maximum(d - body, 1e-3)
-                mag = np.where(rho < cfg.influence, cfg.k_rep * (1 / rho - 1 / cfg.influence) / rho**2, 0.0)
+                mag = np.where(
+                    rho < cfg.influence, cfg.k_rep * (1 / rho - 1 / cfg.influence) / rho**2, 0.0
+                )
                 force = force + (mag / np.maximum(d, 1e-9)) @ rel
             fn = float(np.hypot(*force))
             if fn < 1e-12:

@@ -184,7 +184,9 @@ class BezierPlanner(Planner):
             at_rest = np.abs(v) < cfg.reverse_speed_eps
             behind = (hd * chord).sum(1) < 0
             sgn = np.where(at_rest, np.where(behind, -1.0, 1.0), sgn)
-        d_ahead = np.minimum(cfg.ahead_base + cfg.ahead_gain * np.abs(v), cfg.ahead_max_fraction * dist)
+        d_ahead = np.minimum(
+            cfg.ahead_base + cfg.ahead_gain * np.abs(v), cfg.ahead_max_fraction * dist
+        )
         ctrl = np.zeros((B, N, 2))
         ctrl[:, 0] = p0
         ctrl[:, 1] = p0 + (sgn * d_ahead)[:, None] * hd
@@ -318,8 +320,12 @@ class BezierPlanner(Planner):
         B, N = ctrl.shape[:2]
         stack = _basis_stack(cfg.lam_value, m, N)
         out = stack[order] @ ctrl  # (B, 3m, 2): points, d/dt, d²/dt²
-        pts = out[:, :m]
         p0, g = starts[:, :2], goals[:, :2]
+        zl = (p0 == g).all(1)
+        if zl.any():  # start == goal: exactly zero length (basis rows sum to 1 only to 1 ulp)
+            out[zl] = 0.0
+            out[zl, :m] = p0[zl][:, None, :]
+        pts = out[:, :m]
         repaired = np.zeros(B, dtype=bool)
         if obs.shape[1] > 0:
             ctrl, order, out, pts, dist, repaired = self._repair(

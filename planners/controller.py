@@ -94,7 +94,11 @@ class WheelSpeedController:
     def command(self, path: Path, pose, v: float, arrival_speed: float = 0.0, dt: float = 1 / 60):
         """(ω_R, ω_L) in rad/s for one robot at pose (x, y, θ) moving at v m/s (signed)."""
         out = self.command_batch(
-            [path], np.asarray(pose, float)[None], np.array([v], float), np.array([arrival_speed], float), dt
+            [path],
+            np.asarray(pose, float)[None],
+            np.array([v], float),
+            np.array([arrival_speed], float),
+            dt,
         )
         return float(out[0, 0]), float(out[0, 1])
 
@@ -160,6 +164,10 @@ class WheelSpeedController:
         v_cmd = np.maximum(v_cmd, 0.0)
         omega = v_cmd * kappa
         omega = np.where(np.abs(alpha) > c.turn_in_place_angle, c.heading_gain * alpha, omega)
+        # If braking cannot bring v under sqrt(a_lat/κ) this frame, widen the turn instead:
+        # |v ω| <= a_lat keeps the lateral acceleration (and v <= sqrt(a_lat/κ)) in bounds.
+        w_cap = c.max_lat_accel / np.maximum(v_cmd, 1e-9)
+        omega = np.clip(omega, -w_cap, w_cap)
 
         # At the goal: stop and align with the goal heading (either face).
         to_goal = np.hypot(goal[:, 0] - xy[:, 0], goal[:, 1] - xy[:, 1])
@@ -174,5 +182,7 @@ class WheelSpeedController:
         wheels = np.stack([w_r, w_l], 1)
         # Saturate by scaling both wheels: keeps the curvature, respects the wheel limit.
         peak = np.abs(wheels).max(1, keepdims=True)
-        scale = np.where(peak > c.max_wheel_speed, c.max_wheel_speed / np.maximum(peak, 1e-300), 1.0)
+        scale = np.where(
+            peak > c.max_wheel_speed, c.max_wheel_speed / np.maximum(peak, 1e-300), 1.0
+        )
         return np.nan_to_num(wheels * scale)

@@ -66,6 +66,9 @@ class JollyCubicPlanner(Planner):
         ctrl[:, 3] = p3
         m = cfg.num_points
         out = _cubic(m) @ ctrl
+        if dist == 0.0:  # exactly zero length
+            out[:] = 0.0
+            out[:, :m] = p0
         pts = out[:, :m]
         length = cumulative_length(pts)[:, -1]
         if obs.shape[0]:
