@@ -275,7 +275,7 @@ class BezierPlanner(Planner):
                 away_all = closest[act][push] - obs[act][push]
                 na = np.hypot(away_all[..., 0], away_all[..., 1])
                 a_all = away_all / np.maximum(na, 1e-300)[..., None]
-                a_all[ai[push], j[push]] = a[push]  # robust direction for the worst one
+                a_all[np.arange(a_all.shape[0]), j[push]] = a[push]  # robust worst direction
                 wp = wm_all[push]
                 near = (da < target + 0.25 * need_c) & fixable[act][push]
                 need_all = np.where(near, np.maximum(target - da, 0.0), 0.0)

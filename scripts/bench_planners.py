@@ -1,0 +1,106 @@
+"""Replans per second per planner, 9 obstacles on the 2.20 x 1.80 m pitch (not a test).
+
+Prints µs per single replan, µs per batched frame of 10 robots (planning + controller),
+and ratios against baselines measured in the same run (a bare numpy op, the straight
+planner). Goals: single Bézier replan < 100 µs; 10 robots batched < 300 µs per frame.
+
+    python scripts/bench_planners.py [--repeats 300]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from planners import WheelSpeedController, get_planner, list_planners
+
+
+def scenes(rng, n, robots=10, k=9):
+    lo, hi = np.array([-1.1, -0.9]), np.array([1.1, 0.9])
+    out = []
+    for _ in range(n):
+        obs = rng.uniform(lo, hi, size=(robots, k, 2))
+        st = np.c_[
+            rng.uniform(lo, hi, (robots, 2)),
+            rng.uniform(-np.pi, np.pi, robots),
+            rng.uniform(-1, 2, robots),
+        ]
+        gl = np.c_[rng.uniform(lo, hi, (robots, 2)), rng.uniform(-np.pi, np.pi, robots)]
+        out.append((st, gl, obs))
+    return out
+
+
+def best_of(fn, repeats):
+    """Median µs per call over `repeats` calls (the machine is shared and noisy)."""
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return 1e6 * float(np.median(times))
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=300)
+    ap.add_argument("--profile", metavar="PLANNER", help="pyinstrument one planner and exit")
+    args = ap.parse_args()
+    rng = np.random.default_rng(0)
+    data = scenes(rng, 32)
+    ctrl = WheelSpeedController()
+    it = iter(range(10**9))
+
+    def pick():
+        return data[next(it) % len(data)]
+
+    if args.profile:
+        from pyinstrument import Profiler
+
+        p = get_planner(args.profile)
+        prof = Profiler(interval=0.0002)
+        prof.start()
+        for _ in range(2000):
+            st, gl, obs = pick()
+            p.plan(st[0], gl[0], obs[0])
+            paths = p.plan_batch(st, gl, obs)
+            ctrl.command_batch(paths, st[:, :3], st[:, 3], np.zeros(10))
+        prof.stop()
+        print(prof.output_text(unicode=True, color=False))
+        return
+
+    a = np.random.default_rng(1).normal(size=(10, 48, 2))
+    bare = best_of(lambda: a @ np.eye(2), args.repeats)
+    print(f"baseline: one small numpy matmul = {bare:.2f} µs")
+    rows = []
+    for name in list_planners():
+        p = get_planner(name)
+        reps = args.repeats if name not in ("apf", "univector") else max(args.repeats // 10, 5)
+
+        def single(p=p):
+            st, gl, obs = pick()
+            p.plan(st[0], gl[0], obs[0])
+
+        def frame(p=p):
+            st, gl, obs = pick()
+            paths = p.plan_batch(st, gl, obs)
+            ctrl.command_batch(paths, st[:, :3], st[:, 3], np.zeros(10), 1 / 60)
+
+        rows.append((name, best_of(single, reps), best_of(frame, reps)))
+    straight = dict((n, s) for n, s, _ in rows)["straight"]
+    print(
+        f"{'planner':12s} {'single µs':>10s} {'replans/s':>10s} {'frame10 µs':>11s} "
+        f"{'x straight':>10s} {'x numpy op':>10s} {'match x real-time':>18s}"
+    )
+    for name, s_us, f_us in rows:
+        # one frame per 1/60 s of match time: real-time factor = (1e6/60) / frame cost
+        rt = (1e6 / 60) / f_us
+        print(
+            f"{name:12s} {s_us:10.1f} {1e6 / s_us:10.0f} {f_us:11.1f} "
+            f"{s_us / straight:10.2f} {s_us / bare:10.1f} {rt:17.1f}x"
+        )
+
+
+if __name__ == "__main__":
+    main()

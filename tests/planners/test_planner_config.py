@@ -1,0 +1,22 @@
+"""configs/planners.toml mirrors the in-code defaults and loads into every planner."""
+
+import dataclasses
+import pathlib
+import tomllib
+
+from planners import WheelSpeedController, get_planner, list_planners
+from planners.controller import ControllerConfig
+from planners.registry import default_params
+
+CONFIG = pathlib.Path(__file__).resolve().parents[2] / "configs" / "planners.toml"
+
+
+def test_toml_tables_match_code_defaults():
+    data = tomllib.loads(CONFIG.read_text())
+    assert sorted(set(data) - {"controller"}) == list_planners()
+    for name in list_planners():
+        assert data[name] == default_params(name), name
+        get_planner(name, **data[name])  # every key is accepted
+    ctrl = {f.name: f.default for f in dataclasses.fields(ControllerConfig)}
+    assert data["controller"] == ctrl
+    WheelSpeedController(**data["controller"])
