@@ -228,6 +228,7 @@ class BezierPlanner(Planner):
         target = need_c + cfg.repair_margin
         repaired = np.zeros(B, dtype=bool)
         dist, seg, u, closest = segment_distances(pts, obs)
+        closest = np.array(closest)  # writable: rows are updated in the loop
         # An obstacle within the clearance of an end point cannot be avoided by moving the
         # interior of the curve; it is reported (clear=False) but not chased.
         d0 = np.hypot(*(obs - p0[:, None, :]).transpose(2, 0, 1))
@@ -307,9 +308,11 @@ class BezierPlanner(Planner):
             stuck = ~push & ~ins
             if stuck.all():
                 break
-            out = stack[order] @ ctrl
+            # Re-evaluate only the robots that were modified.
+            out[act] = stack[order[act]] @ ctrl[act]
             pts = out[:, :m]
-            dist, seg, u, closest = segment_distances(pts, obs)
+            d_a, s_a, u_a, c_a = segment_distances(pts[act], obs[act])
+            dist[act], seg[act], u[act], closest[act] = d_a, s_a, u_a, c_a
         return ctrl, order, out, pts, dist, repaired
 
     # ------------------------------------------------------------------ API

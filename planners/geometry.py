@@ -42,13 +42,16 @@ def segment_distances(points: np.ndarray, obstacles: np.ndarray):
         d = np.hypot(rel[..., 0], rel[..., 1])
         zeros = np.zeros((B, k))
         return d, zeros.astype(np.intp), zeros, np.broadcast_to(points[:, :1, :], (B, k, 2))
-    a = points[:, :-1, None, :]  # (B, m-1, 1, 2)
-    d = np.diff(points, axis=1)[:, :, None, :]
-    rel = obstacles[:, None, :, :] - a  # (B, m-1, k, 2)
-    dd = (d * d).sum(-1)
-    u = np.clip((rel * d).sum(-1) / np.where(dd > 0, dd, 1.0), 0.0, 1.0)
-    off = rel - u[..., None] * d
-    dist2 = (off * off).sum(-1)  # (B, m-1, k)
+    # x and y handled as separate arrays: reductions over a length-2 axis are slow.
+    px, py = points[..., 0], points[..., 1]
+    ax, ay = px[:, :-1, None], py[:, :-1, None]  # (B, m-1, 1)
+    dx, dy = px[:, 1:, None] - ax, py[:, 1:, None] - ay
+    rx = obstacles[:, None, :, 0] - ax  # (B, m-1, k)
+    ry = obstacles[:, None, :, 1] - ay
+    dd = dx * dx + dy * dy
+    u = np.clip((rx * dx + ry * dy) / np.where(dd > 0, dd, 1.0), 0.0, 1.0)
+    ox, oy = rx - u * dx, ry - u * dy
+    dist2 = ox * ox + oy * oy  # (B, m-1, k)
     seg = dist2.argmin(axis=1)  # (B, k)
     bi = np.arange(B)[:, None]
     ki = np.arange(k)[None, :]
