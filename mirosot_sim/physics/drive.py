@@ -73,14 +73,18 @@ class RobotSpec:
         return min(self.max_wheel_accel * self.wheel_radius, self.wheel_friction * GRAVITY)
 
 
-def motor_step(wheel: np.ndarray, command: np.ndarray, spec: RobotSpec, dt: float) -> None:
-    """Advance wheel speeds (N, 2) rad/s towards ``command`` over ``dt`` s, in place.
+def motor_gain(spec: RobotSpec, dt: float) -> tuple[float, float]:
+    """(gain, limit) of :func:`motor_step` for a step of ``dt`` s."""
+    return -math.expm1(-dt / spec.motor_time_constant), spec.max_wheel_accel * dt
 
-    Exact first-order response, rate-limited by the motor's torque limit.
+
+def motor_step(wheel: np.ndarray, command: np.ndarray, gain: float, limit: float) -> None:
+    """Advance wheel speeds (N, 2) rad/s towards ``command`` by one step, in place.
+
+    The exact first-order response over the step (``gain`` from :func:`motor_gain`),
+    rate-limited to ``limit`` rad/s per step by the motor's torque.
     """
-    gain = -math.expm1(-dt / spec.motor_time_constant)
     step = command - wheel
     step *= gain
-    limit = spec.max_wheel_accel * dt
     np.clip(step, -limit, limit, out=step)
     wheel += step

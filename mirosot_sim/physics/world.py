@@ -14,7 +14,8 @@ import pymunk.batch as pb
 
 from mirosot_sim.config import GRAVITY, LeagueConfig, load_league
 from mirosot_sim.formation import kickoff_formation
-from mirosot_sim.physics.drive import RobotSpec, motor_step
+from mirosot_sim.physics.batch import BodyIO
+from mirosot_sim.physics.drive import RobotSpec, motor_gain
 from mirosot_sim.pitch import Pitch
 from mirosot_sim.state import TEAMS, WorldState, wrap_angle
 
@@ -121,6 +122,15 @@ class World:
                 space.add(floor, joint)
                 wheels.append(floor)
                 joints.append(joint)
+        # rolling resistance: a velocity constraint to the ground whose force is capped at
+        # c·m·g, so a body decelerates at c·g, stops, and never creeps back
+        for body, c in [(ball, lg.ball.rolling_resistance)] + [
+            (b, spec.rolling_resistance) for b in robots
+        ]:
+            drag = pymunk.PivotJoint(body, space.static_body, (0.0, 0.0), (0.0, 0.0))
+            drag.max_bias = 0.0
+            drag.max_force = c * body.mass * GRAVITY
+            space.add(drag)
         self.space, self._ball, self._robots = space, ball, robots
         self._floors, self._joints = wheels, joints
         self._wheel = np.zeros((n, 2))  # actual wheel speeds [left, right], rad/s
@@ -138,22 +148,18 @@ class World:
         if got[: len(order)] != order or len(got) != len(order) + 1:
             raise RuntimeError("pymunk body order is not the one the batch buffers assume")
         nb = len(got)
-        self._get = pb.Buffer()
         self._vel = np.zeros((nb, 2))
-        self._set = pb.Buffer()
-        self._set.set_float_buf(self._vel.reshape(-1))
+        self._io = BodyIO(self.space, _STATE_FIELDS, pb.BodyFields.VELOCITY, self._vel)
+        self._snap = self._io.view.reshape(nb, 6)  # [x, y, a, vx, vy, ω]; reads refill it
         self._floor_vel = self._vel[1 + n : 1 + 3 * n].reshape(n, 2, 2)  # [robot, wheel, xy]
         self._cs = np.zeros((n, 2))
-        rr = np.full(1 + n, self.league.robot.rolling_resistance * GRAVITY)
-        rr[0] = self.league.ball.rolling_resistance * GRAVITY
-        self._rr_decel = rr  # m/s², ball first
-        self._refresh()
+        self._rim = np.zeros((n, 2))
+        self._step_tmp = np.zeros((n, 2))
+        self._gain, self._limit = motor_gain(self.robot, self.dt)
 
     def _refresh(self) -> None:
-        """Read every body's state into ``self._snap`` (nb, 6) [x, y, a, vx, vy, ω]."""
-        self._get.clear()
-        pb.get_space_bodies(self.space, _STATE_FIELDS, self._get)
-        self._snap = np.frombuffer(self._get.float_buf()).reshape(-1, 6)
+        """Re-read every body's state into ``self._snap``."""
+        self._io.read()
 
     # --- set-up ------------------------------------------------------------------------
 
@@ -278,34 +284,41 @@ class World:
         self.t = self.frame * self.control_dt
 
     def _substeps(self, k: int) -> None:
-        n, spec, dt = self.n_robots, self.robot, self.control_dt / k
-        r = spec.wheel_radius
-        space, space_step, setb, getb = self.space, self.space.step, self._set, self._get
-        vel, fvel, cs, wheel, cmd = self._vel, self._floor_vel, self._cs, self._wheel, self._cmd
-        rr = self._rr_decel * dt
-        get_bodies, set_bodies = pb.get_space_bodies, pb.set_space_bodies
-        vfield = pb.BodyFields.VELOCITY
-        moving = slice(0, 1 + n)
-        snap = self._snap
+        n, dt, r, io = self.n_robots, self.dt, self.robot.wheel_radius, self._io
+        space_step, read, write = self.space.step, io.read, io.write
+        vel, wheel, cmd, tmp = self._vel, self._wheel, self._cmd, self._step_tmp
+        gain, limit, neg_limit = self._gain, self._limit, -self._limit
+        cos_out, sin_out = self._cs[:, 0], self._cs[:, 1]
+        rim3, cs3, fvel = self._rim[:, :, None], self._cs[:, None, :], self._floor_vel
+        rim = self._rim
+        snap = self._snap  # refilled in place by every read
+        theta, omega, moving, out = (
+            snap[1 : 1 + n, 2],
+            snap[1 : 1 + n, 5],
+            snap[: 1 + n, 3:5],
+            vel[: 1 + n],
+        )
+        heading = np.zeros(n)
+        sub, mul, add, mini, maxi = np.subtract, np.multiply, np.add, np.minimum, np.maximum
         for _ in range(k):
-            motor_step(wheel, cmd, spec, dt)
+            # motor: exact first-order response, rate-limited by the torque (motor_step inlined)
+            sub(cmd, wheel, out=tmp)
+            mul(tmp, gain, out=tmp)
+            mini(tmp, limit, out=tmp)
+            maxi(tmp, neg_limit, out=tmp)
+            add(wheel, tmp, out=wheel)
             # the heading at the end of the substep: the solved velocity then lies along the
             # heading the body ends the step with, so eq. 12 holds exactly in a steady turn
-            heading = snap[1 : 1 + n, 2] + snap[1 : 1 + n, 5] * dt
-            np.cos(heading, out=cs[:, 0])
-            np.sin(heading, out=cs[:, 1])
-            np.multiply((wheel * r)[:, :, None], cs[:, None, :], out=fvel)
-            # rolling resistance: a constant deceleration that stops the body, never reverses it
-            v = snap[moving, 3:5]
-            speed = np.hypot(v[:, 0], v[:, 1])
-            keep = np.maximum(0.0, 1.0 - rr / np.maximum(speed, 1e-12))
-            np.multiply(v, keep[:, None], out=vel[moving])
-            set_bodies(space, vfield, setb)
+            mul(omega, dt, out=heading)
+            add(heading, theta, out=heading)
+            np.cos(heading, out=cos_out)
+            np.sin(heading, out=sin_out)
+            mul(wheel, r, out=rim)
+            mul(rim3, cs3, out=fvel)
+            out[...] = moving  # the batch write covers every body: keep theirs
+            write()
             space_step(dt)
-            getb.clear()
-            get_bodies(space, _STATE_FIELDS, getb)
-            snap = np.frombuffer(getb.float_buf()).reshape(-1, 6)
-        self._snap = snap
+            read()
 
     # --- reading -----------------------------------------------------------------------
 

@@ -160,3 +160,47 @@ def test_a_stopped_robot_holds_still_and_the_league_numbers_are_the_configs():
     world.step(120)
     row = world.state().robots["blue"][0]
     assert np.allclose(row[:3], [0.3, 0.3, 1.0], atol=1e-9)
+
+
+def test_wheel_speeds_follow_the_documented_motor_model(solo):
+    """The world's inlined motor loop is motor_step, substep for substep."""
+    from mirosot_sim.physics.drive import motor_gain, motor_step
+
+    solo.place_robot("blue", 0, 0.0, 0.0, 0.0)
+    gain, limit = motor_gain(solo.robot, solo.dt)
+    wheel = np.zeros((1, 2))
+    for left, right in [(80.0, -30.0), (-80.0, 80.0), (5.0, 5.0)]:
+        solo.set_wheel_speeds("blue", 0, left, right)
+        for _ in range(10):
+            solo.step(1)
+            for _ in range(solo.substeps):
+                motor_step(wheel, np.array([[left, right]]), gain, limit)
+            assert np.array_equal(solo.state().wheels["blue"], wheel)
+    # the torque limit: from -80 to +80 rad/s takes at least 160 / max_wheel_accel seconds
+    solo.set_wheel_speeds("blue", 0, -80.0, -80.0)
+    solo.step(60)
+    solo.set_wheel_speeds("blue", 0, 80.0, 80.0)
+    frames = 0
+    while solo.state().wheels["blue"][0, 0] < 79.0:
+        solo.step(1)
+        frames += 1
+    assert frames * solo.control_dt >= 159.0 / solo.robot.max_wheel_accel
+
+
+def test_the_fast_batch_path_matches_pymunk_batch():
+    from mirosot_sim.physics.batch import BodyIO
+
+    worlds = [World.from_config("small"), World.from_config("small")]
+    worlds[1]._io = BodyIO(
+        worlds[1].space,
+        worlds[1]._io.read_fields,
+        worlds[1]._io.write_fields,
+        worlds[1]._vel,
+        fast=False,
+    )
+    worlds[1]._snap = worlds[1]._io.view.reshape(-1, 6)
+    assert worlds[0]._io.fast and not worlds[1]._io.fast
+    for w in worlds:
+        w.set_all_wheel_speeds(np.tile([[60.0, 20.0]], (w.n_robots, 1)))
+        w.step(120)
+    assert np.array_equal(worlds[0].state().all_robots(), worlds[1].state().all_robots())

@@ -1,0 +1,71 @@
+"""Read and write every body of a space in one C call each.
+
+This is ``pymunk.batch`` with its per-call set-up (a cffi struct allocated on every call)
+hoisted out of the physics loop, which runs eight times per control frame. It uses pymunk's
+own cffi handles; where those are missing it falls back to the public ``pymunk.batch``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pymunk
+import pymunk.batch as pb
+
+
+class BodyIO:
+    """Batched reads into a numpy view and batched writes from a numpy array."""
+
+    def __init__(
+        self,
+        space: pymunk.Space,
+        read_fields: pb.BodyFields,
+        write_fields: pb.BodyFields,
+        write_from: np.ndarray,
+        fast: bool = True,
+    ) -> None:
+        self.space, self.read_fields, self.write_fields = space, read_fields, write_fields
+        self._get, self._set = pb.Buffer(), pb.Buffer()
+        self._set.set_float_buf(write_from.reshape(-1))  # zero-copy: writes read this array
+        self.fast = False
+        if fast:
+            try:
+                from pymunk._chipmunk_cffi import ffi, lib
+
+                rd, wr = ffi.new("pmBatchedData *"), ffi.new("pmBatchedData *")
+                for data, fields, buf in (
+                    (rd, read_fields, self._get),
+                    (wr, write_fields, self._set),
+                ):
+                    data.fields = fields.value
+                    data.floatArray = buf._float_arr
+                    data.intArray = buf._int_arr
+                self._rd, self._wr = rd, wr
+                self._get_fn = ffi.addressof(lib, "pmSpaceBodyGetIteratorFuncBatched")
+                self._set_fn = ffi.addressof(lib, "pmSpaceBodySetIteratorFuncBatched")
+                self._each, self._cspace = lib.cpSpaceEachBody, space._space
+                self._get_arr, self._set_arr = self._get._float_arr, self._set._float_arr
+                self.fast = True
+            except (ImportError, AttributeError):
+                pass
+        self.read()
+        self.view = np.frombuffer(self._get.float_buf())
+
+    def read(self) -> None:
+        """Refill ``self.view`` with the read fields of every body."""
+        if self.fast:
+            self._get_arr.num = 0
+            self._each(self._cspace, self._get_fn, self._rd)
+        else:
+            self._get.clear()
+            pb.get_space_bodies(self.space, self.read_fields, self._get)
+
+    def write(self) -> None:
+        """Write the write fields of every body from ``write_from``."""
+        if self.fast:
+            arr = self._set_arr
+            full = arr.num
+            arr.num = 0  # the setter walks the array from its start
+            self._each(self._cspace, self._set_fn, self._wr)
+            arr.num = full
+        else:
+            pb.set_space_bodies(self.space, self.write_fields, self._set)
