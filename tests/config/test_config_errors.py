@@ -1,0 +1,134 @@
+"""Malformed configs: each is refused with a message naming the file, the key and the rule."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from mirosot_sim import World
+from mirosot_sim.config import ConfigError, available, config_dir, load_league
+
+GOOD = (config_dir() / "leagues" / "middle.toml").read_text()
+
+
+def edit(text: str, old: str, new: str) -> str:
+    assert old in text, old
+    return text.replace(old, new, 1)
+
+
+CASES = [
+    # (name, transform of the good middle.toml, substrings the message must hold)
+    ("unknown top-level key", lambda t: "colour = 'red'\n" + t, ["'colour'", "allowed keys"]),
+    (
+        "unknown pitch key",
+        lambda t: edit(t, "[pitch]\n", "[pitch]\nwidht_cm = 3\n"),
+        ["'pitch.widht_cm'", "width_cm"],
+    ),
+    (
+        "string for a number",
+        lambda t: edit(t, "width_cm = 220.0", 'width_cm = "wide"'),
+        ["'pitch.width_cm'", "a number in [50, 1000]", "'wide'"],
+    ),
+    (
+        "bool for a number",
+        lambda t: edit(t, "height_cm = 180.0", "height_cm = true"),
+        ["'pitch.height_cm'", "True"],
+    ),
+    (
+        "out of range",
+        lambda t: edit(t, "control_hz = 60.0", "control_hz = 0.0"),
+        ["'physics.control_hz'", "[1, 1000]", "0.0"],
+    ),
+    (
+        "float for an integer",
+        lambda t: edit(t, "substeps = 8", "substeps = 4.5"),
+        ["'physics.substeps'", "an integer", "4.5"],
+    ),
+    (
+        "negative team size",
+        lambda t: edit(t, "team_size = 5", "team_size = -1"),
+        ["'team_size'", "[0, 11]"],
+    ),
+    (
+        "table expected",
+        lambda t: t.split("[pitch]")[0] + "pitch = 3\n",
+        ["key 'pitch' must be a table"],
+    ),
+    (
+        "unknown robot",
+        lambda t: edit(t, 'robot = "mirosot"', 'robot = "tank"'),
+        ["unknown robot 'tank'", "mirosot"],
+    ),
+    (
+        "robot table with a bad key",
+        lambda t: edit(t, 'robot = "mirosot"', "robot = { wheels = 3 }"),
+        ["'robot.wheels'", "mass_kg"],
+    ),
+    (
+        "robot wheel base wider than the robot",
+        lambda t: edit(t, 'robot = "mirosot"', "robot = { axle_length_cm = 7.5, size_cm = 6.0 }"),
+        ["'robot.axle_length_cm'", "at most size_cm (6)"],
+    ),
+    (
+        "goal wider than the pitch",
+        lambda t: edit(t, "goal_width_cm = 40.0", "goal_width_cm = 190.0"),
+        ["'pitch.goal_width_cm'", "less than height_cm"],
+    ),
+    (
+        "penalty area shallower than the goal area",
+        lambda t: edit(t, "penalty_area_depth_cm = 35.0", "penalty_area_depth_cm = 10.0"),
+        ["'pitch.penalty_area_depth_cm'", "goal_area_depth_cm"],
+    ),
+    ("not TOML", lambda t: t + "\n[[[\n", ["not valid TOML"]),
+]
+
+
+@pytest.mark.parametrize("name,transform,needles", CASES, ids=[c[0] for c in CASES])
+def test_malformed_league_gives_a_clear_error(tmp_path: Path, name, transform, needles):
+    path = tmp_path / "league.toml"
+    path.write_text(transform(GOOD))
+    with pytest.raises(ConfigError) as err:
+        load_league(path)
+    msg = str(err.value)
+    if name not in ("unknown robot",):
+        assert str(path) in msg, msg
+    for needle in needles:
+        assert needle in msg, (needle, msg)
+
+
+def test_the_good_league_loads_and_an_unknown_name_lists_the_known_ones(tmp_path):
+    (tmp_path / "ok.toml").write_text(GOOD)
+    assert load_league(tmp_path / "ok.toml").pitch.width_cm == 220.0
+    with pytest.raises(ConfigError, match=r"unknown league 'huge'; available: middle, small"):
+        load_league("huge")
+    with pytest.raises(ConfigError, match=re.escape(str(tmp_path / "missing.toml"))):
+        load_league(tmp_path / "missing.toml")
+
+
+def test_a_bad_robot_file_is_named(tmp_path):
+    (tmp_path / "bot.toml").write_text("mass_kg = 0\n")
+    (tmp_path / "lg.toml").write_text(edit(GOOD, 'robot = "mirosot"', 'robot = "bot.toml"'))
+    with pytest.raises(ConfigError) as err:
+        load_league(tmp_path / "lg.toml")
+    assert str(tmp_path / "bot.toml") in str(err.value)
+    assert "'mass_kg'" in str(err.value)
+
+
+def test_shipped_configs_load_with_their_documented_numbers():
+    assert available("leagues") == ["middle", "small"]
+    middle, small = load_league("middle"), load_league("small")
+    assert (middle.team_size, middle.pitch.width_cm, middle.pitch.height_cm) == (5, 220.0, 180.0)
+    assert (small.team_size, small.pitch.width_cm, small.pitch.height_cm) == (3, 150.0, 130.0)
+    assert middle.ball.diameter_mm == 42.7 and middle.ball.mass_kg == 0.046
+    assert middle.physics.control_hz == 60.0
+    w = World.from_config("small")
+    assert w.team_sizes == {"blue": 3, "yellow": 3}
+    assert w.pitch.half_length == pytest.approx(0.75) and w.pitch.half_width == pytest.approx(0.65)
+
+
+def test_configs_are_frozen():
+    cfg = load_league("middle")
+    with pytest.raises(AttributeError):
+        cfg.team_size = 3  # type: ignore[misc]
