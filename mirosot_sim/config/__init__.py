@@ -5,6 +5,7 @@ from mirosot_sim.config.loader import available, config_dir, load_league
 from mirosot_sim.config.schema import (
     GRAVITY,
     BallConfig,
+    FormationsConfig,
     LeagueConfig,
     PhysicsConfig,
     PitchConfig,
@@ -16,6 +17,7 @@ __all__ = [
     "GRAVITY",
     "BallConfig",
     "ConfigError",
+    "FormationsConfig",
     "LeagueConfig",
     "PhysicsConfig",
     "PitchConfig",

@@ -77,11 +77,22 @@ def _convert(f: dataclasses.Field, tp: Any, raw: Any, source: str | Path, key: s
     origin = typing.get_origin(tp)
     if dataclasses.is_dataclass(tp):
         return from_table(tp, raw, source, key + ".")
-    if origin in (tuple,) and typing.get_args(tp)[-1] is Ellipsis:
-        item = typing.get_args(tp)[0]
+    if origin is tuple:
+        args = typing.get_args(tp)
         if not isinstance(raw, list):
             raise ConfigError(f"{source}: key '{key}' must be an array, got {raw!r}")
-        return tuple(_convert(f, item, r, source, f"{key}[{i}]") for i, r in enumerate(raw))
+        if args[-1] is Ellipsis:
+            items = [args[0]] * len(raw)
+        else:
+            items = list(args)
+            if len(raw) != len(items):
+                raise ConfigError(
+                    f"{source}: key '{key}' must be an array of {len(items)} values, got {raw!r}"
+                )
+        return tuple(
+            _convert(f, item, r, source, f"{key}[{i}]")
+            for i, (item, r) in enumerate(zip(items, raw, strict=True))
+        )
     if origin in (types.UnionType, typing.Union):
         # only `X | None` is used: None is spelt by leaving the key out
         tp = next(a for a in typing.get_args(tp) if a is not type(None))

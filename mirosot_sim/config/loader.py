@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 import tomllib
 from pathlib import Path
 from typing import Any
@@ -129,3 +130,23 @@ def check_league(cfg: LeagueConfig, path: Path | str) -> None:
             section, name = key.split(".")
             value = getattr(getattr(cfg, section), name)
             raise ConfigError(f"{path}: key '{key}' must be {allowed}, got {value!r}")
+    hl, hw = p.width_cm / 2, p.height_cm / 2
+    keep_out = p.centre_circle_radius_cm + r.size_cm * 0.7072
+    for name in ("kickoff_attack", "kickoff_defend"):
+        slots = getattr(cfg.formations, name)
+        key = f"formations.{name}"
+        if len(slots) < cfg.team_size:
+            raise ConfigError(
+                f"{path}: key '{key}' has {len(slots)} slots, team_size is {cfg.team_size}"
+            )
+        for i, (fx, fy) in enumerate(slots):
+            if fx > 0:
+                raise ConfigError(
+                    f"{path}: key '{key}[{i}]' must stand in its own half "
+                    f"(x fraction <= 0), got {fx}"
+                )
+            if name == "kickoff_defend" and math.hypot(fx * hl, fy * hw) < keep_out:
+                raise ConfigError(
+                    f"{path}: key '{key}[{i}]' must stand outside the centre "
+                    f"circle (>= {keep_out:.1f} cm from the spot), got ({fx}, {fy})"
+                )

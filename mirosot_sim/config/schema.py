@@ -83,6 +83,25 @@ class RulesConfig:
     stalemate_seconds: float = num(10.0, 0.5, 120.0)
 
 
+Slots = tuple[tuple[float, float], ...]
+
+
+@dataclass(frozen=True)
+class FormationsConfig:
+    """Where robots stand at a kick-off (Law 6), robot 0 first.
+
+    (x, y) as fractions of (half_length, half_width) for the team defending -x; the team
+    defending +x stands mirrored. A team uses the first n slots.
+    """
+
+    kickoff_attack: Slots = num(
+        ((-0.90, 0.0), (-0.10, 0.0), (-0.45, 0.40), (-0.45, -0.40), (-0.70, 0.0)), -1.0, 1.0
+    )
+    kickoff_defend: Slots = num(
+        ((-0.90, 0.0), (-0.35, 0.10), (-0.45, 0.40), (-0.45, -0.40), (-0.70, 0.0)), -1.0, 1.0
+    )
+
+
 @dataclass(frozen=True)
 class LeagueConfig:
     """A league: pitch, team size, rules, physics and the robot and ball it plays with."""
@@ -94,4 +113,5 @@ class LeagueConfig:
     pitch: PitchConfig = field(default_factory=PitchConfig)
     rules: RulesConfig = field(default_factory=RulesConfig)
     physics: PhysicsConfig = field(default_factory=PhysicsConfig)
+    formations: FormationsConfig = field(default_factory=FormationsConfig)
     source: Path | None = None

@@ -13,7 +13,7 @@ import pymunk
 import pymunk.batch as pb
 
 from mirosot_sim.config import GRAVITY, LeagueConfig, load_league
-from mirosot_sim.formation import kickoff_formation
+from mirosot_sim.formation import formation_poses
 from mirosot_sim.physics.batch import BodyIO
 from mirosot_sim.physics.drive import RobotSpec, motor_gain
 from mirosot_sim.pitch import Pitch
@@ -45,10 +45,14 @@ class World:
         self.pitch = Pitch.from_config(league.pitch)
         self.robot = RobotSpec.from_config(league.robot)
         sizes = {}
+        most = min(len(league.formations.kickoff_attack), len(league.formations.kickoff_defend))
         for team, n in (("blue", blue), ("yellow", yellow)):
             n = league.team_size if n is None else n
-            if isinstance(n, bool) or not isinstance(n, numbers.Integral) or not 0 <= n <= 11:
-                raise ValueError(f"team size for {team} must be an integer in 0..11, got {n!r}")
+            if isinstance(n, bool) or not isinstance(n, numbers.Integral) or not 0 <= n <= most:
+                raise ValueError(
+                    f"team size for {team} must be an integer in 0..{most} (the league's "
+                    f"formations have {most} slots), got {n!r}"
+                )
             sizes[team] = int(n)
         self.team_sizes: dict[str, int] = sizes
         self.n_robots = sizes["blue"] + sizes["yellow"]
@@ -164,14 +168,15 @@ class World:
     # --- set-up ------------------------------------------------------------------------
 
     def reset(self, seed: int | None = None) -> WorldState:
-        """Kick-off formation, ball on the centre spot, motors stopped, clock at 0.
+        """Kick-off formation (blue kicks off), ball on the centre spot, motors stopped, clock 0.
 
         The physics has no randomness; ``seed`` seeds ``self.np_random`` for callers.
         """
         self.np_random = np.random.default_rng(seed)
         self.t, self.frame = 0.0, 0
-        for team, side in (("blue", -1), ("yellow", 1)):
-            poses = kickoff_formation(self.pitch, self.team_sizes[team], side)
+        f = self.league.formations
+        for team, side, slots in (("blue", -1, f.kickoff_attack), ("yellow", 1, f.kickoff_defend)):
+            poses = formation_poses(self.pitch, slots, self.team_sizes[team], side)
             for i, (x, y, th) in enumerate(poses):
                 self._place(self._offset[team] + i, x, y, th)
         self._ball.position = (0.0, 0.0)

@@ -132,3 +132,42 @@ def test_configs_are_frozen():
     cfg = load_league("middle")
     with pytest.raises(AttributeError):
         cfg.team_size = 3  # type: ignore[misc]
+
+
+ATTACK = "kickoff_attack = [[-0.90, 0.0]"
+DEFEND = "kickoff_defend = [[-0.90, 0.0]"
+
+
+@pytest.mark.parametrize(
+    "old,new,needles",
+    [
+        (
+            ATTACK + ", [-0.10, 0.0], [-0.45, 0.40], [-0.45, -0.40], [-0.70, 0.0]]",
+            ATTACK + "]",
+            ["'formations.kickoff_attack' has 1 slots", "team_size is 5"],
+        ),
+        (
+            "[-0.35, 0.10]",
+            "[-0.05, 0.10]",
+            ["'formations.kickoff_defend[1]'", "outside the centre circle"],
+        ),
+        (
+            ATTACK + ", [-0.10, 0.0], [-0.45",
+            ATTACK + ", [-0.10, 0.0], [0.45",
+            ["'formations.kickoff_attack[2]'", "own half"],
+        ),
+        (DEFEND, "kickoff_defend = [[-0.90]", ["'formations.kickoff_defend[0]'", "2 values"]),
+        (
+            DEFEND,
+            "kickoff_defend = [[-0.90, 2.0]",
+            ["'formations.kickoff_defend[0][1]'", "[-1, 1]"],
+        ),
+    ],
+)
+def test_bad_formations_are_refused(tmp_path, old, new, needles):
+    path = tmp_path / "league.toml"
+    path.write_text(edit(GOOD, old, new))
+    with pytest.raises(ConfigError) as err:
+        load_league(path)
+    for needle in needles:
+        assert needle in str(err.value), (needle, str(err.value))

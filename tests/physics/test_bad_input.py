@@ -83,7 +83,7 @@ def test_bad_frames_and_team_sizes(world):
     with pytest.raises(ValueError, match="frames must be a whole number"):
         world.step(1.5)
     with pytest.raises(ValueError, match="team size for yellow"):
-        World.from_config("middle", yellow=12)
+        World.from_config("middle", yellow=6)
     empty = World.from_config("small", blue=0, yellow=0)
     empty.step(10)
     assert empty.state().robots["blue"].shape == (0, 6)
@@ -98,5 +98,5 @@ def test_reset_restores_the_kickoff_formation(world):
     assert again.t == 0.0 and not again.commands["blue"].any()
     blue, yellow = again.robots["blue"], again.robots["yellow"]
     assert (blue[:, 0] < 0).all() and (yellow[:, 0] > 0).all()  # each in its own half
-    p = world.pitch
-    assert (np.hypot(blue[1:, 0], blue[1:, 1]) > p.centre_circle_radius).all()
+    p = world.pitch  # blue kicks off: the defending yellow team stays out of the circle
+    assert (np.hypot(yellow[:, 0], yellow[:, 1]) > p.centre_circle_radius).all()
