@@ -80,7 +80,12 @@ class RulesConfig:
 
     half_seconds: float = num(300.0, 1.0, 3600.0)
     halves: int = num(2, 1, 4)
-    stalemate_seconds: float = num(10.0, 0.5, 120.0)
+    stalemate_seconds: float = num(10.0, 0.5, 120.0)  # ball held still this long: restart
+    stalemate_radius_cm: float = num(5.0, 0.5, 50.0)  # "still": within this of where it was
+    crowding_seconds: float = num(1.0, 0.0, 30.0)  # two defenders in the goal area: penalty
+    stuck_seconds: float = num(3.0, 0.5, 60.0)  # a robot pinned this long is separated
+    stuck_radius_cm: float = num(1.0, 0.1, 20.0)  # "pinned": moved less than this
+    free_ball_robot_distance_cm: float = num(25.0, 5.0, 100.0)  # Law 13 placement
 
 
 Slots = tuple[tuple[float, float], ...]
