@@ -18,7 +18,6 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from .kinematics import wrap_angle
 from .path import Path
 
 
@@ -45,11 +44,41 @@ class ControllerConfig:
                 raise ValueError(f"{f.name} must be a finite value > 0, got {value!r}")
 
 
+_TWO_PI = 2.0 * np.pi
+
+
+def _wrap(a: np.ndarray) -> np.ndarray:
+    """kinematics.wrap_angle for a float64 array (the same arithmetic, fewer calls)."""
+    w = np.mod(a + np.pi, _TWO_PI) - np.pi
+    np.copyto(w, np.pi, where=w == -np.pi)
+    return w
+
+
+def _per_robot(x, B: int) -> np.ndarray:
+    """x as a float64 array of shape (B,) (a scalar is broadcast)."""
+    x = np.asarray(x, dtype=np.float64)
+    return x if x.shape == (B,) else np.broadcast_to(x, (B,))
+
+
+def _finite(x: np.ndarray) -> np.ndarray:
+    """np.nan_to_num(x), with a fast path when everything is already finite."""
+    return x if np.isfinite(x).all() else np.nan_to_num(x)
+
+
 def _stack_paths(paths) -> tuple[np.ndarray, ...]:
     """(points (B, M, 2), s (B, M), |κ| (B, M), goal (B, 3), heading (B, M)) padded by the end."""
     if hasattr(paths, "points") and np.ndim(paths.points) == 3:  # PathBatch
         return paths.points, paths.s, np.abs(paths.curvature), paths.goal, paths.heading
-    seq: Sequence[Path] = list(paths)
+    seq: Sequence[Path] = paths if isinstance(paths, list | tuple) else list(paths)
+    if len(seq) == 1:  # one path: nothing to pad
+        p = seq[0]
+        return (
+            p.points[None],
+            p.s[None],
+            np.abs(p.curvature)[None],
+            np.asarray(p.goal, dtype=np.float64).reshape(1, 3),
+            p.heading[None],
+        )
     M = max(p.points.shape[0] for p in seq)
     B = len(seq)
     pts = np.empty((B, M, 2))
@@ -91,6 +120,12 @@ class WheelSpeedController:
         v_wheel = self.max_speed / (1.0 + 0.5 * c.axle_length * k)
         return np.minimum(v_lat, v_wheel)
 
+    def _speed_limit(self, k: np.ndarray) -> np.ndarray:
+        """speed_limit for |κ| already taken (the same arithmetic, fewer calls)."""
+        c = self.config
+        v_lat = np.sqrt(c.max_lat_accel / np.maximum(k, 1e-12))
+        return np.minimum(v_lat, self.max_speed / (1.0 + 0.5 * c.axle_length * k))
+
     def command(self, path: Path, pose, v: float, arrival_speed: float = 0.0, dt: float = 1 / 60):
         """(ω_R, ω_L) in rad/s for one robot at pose (x, y, θ) moving at v m/s (signed)."""
         out = self.command_batch(
@@ -106,83 +141,92 @@ class WheelSpeedController:
         """(B, 2) wheel speeds [ω_R, ω_L] for B robots; paths a PathBatch or list of Path."""
         c = self.config
         pts, s, kabs, goal, hd = _stack_paths(paths)
-        B = pts.shape[0]
+        B, M = s.shape
         poses = np.asarray(poses, dtype=np.float64).reshape(B, 3)
-        v = np.broadcast_to(np.asarray(v, dtype=np.float64), (B,))
-        v_arr = np.broadcast_to(np.asarray(arrival_speed, dtype=np.float64), (B,))
+        v = _per_robot(v, B)
+        v_arr = _per_robot(arrival_speed, B)
         # Noisy or missing measurements must not poison the output.
-        poses = np.nan_to_num(poses)
-        v = np.nan_to_num(v)
-        v_arr = np.clip(np.nan_to_num(np.abs(v_arr)), 0.0, self.max_speed)
-        xy, th = poses[:, :2], poses[:, 2]
+        poses = _finite(poses)
+        v = _finite(v)
+        v_arr = np.minimum(np.maximum(_finite(np.abs(v_arr)), 0.0), self.max_speed)
+        # Work on x and y separately: reductions over a length-2 axis are slow.
+        px, py = pts[..., 0], pts[..., 1]
+        x, y, th = poses[:, 0], poses[:, 1], poses[:, 2]
         rows = np.arange(B)
 
         # Nearest sampled point, then a lookahead point further along the path.
-        d2 = ((pts - xy[:, None, :]) ** 2).sum(-1)
-        near = d2.argmin(1)
+        dx = px - x[:, None]
+        dy = py - y[:, None]
+        near = (dx * dx + dy * dy).argmin(1)
         s_near = s[rows, near]
         total = s[:, -1]
         look = c.lookahead_base + c.lookahead_gain * np.abs(v)
         s_look = s_near + look
-        idx = np.minimum((s < s_look[:, None]).sum(1), s.shape[1] - 1)
-        target = pts[rows, idx]
+        idx = np.minimum((s < s_look[:, None]).sum(1), M - 1)
+        tx, ty = px[rows, idx], py[rows, idx]
         # Past the end, aim along the final tangent so the arrival heading is kept.
         over = np.maximum(s_look - total, 0.0)
-        end_dir = np.stack([np.cos(hd[:, -1]), np.sin(hd[:, -1])], 1)
-        target = np.where((over > 0)[:, None], pts[:, -1] + over[:, None] * end_dir, target)
+        past = over > 0
+        if past.any():
+            h_end = hd[:, -1]
+            tx = np.where(past, px[:, -1] + over * np.cos(h_end), tx)
+            ty = np.where(past, py[:, -1] + over * np.sin(h_end), ty)
 
         # Speed profile: curvature limit ahead, braking to the arrival speed at the end.
-        ahead = s >= s_near[:, None]
-        v_lim = self.speed_limit(kabs)
-        brake = np.sqrt(v_lim**2 + 2.0 * c.max_accel * np.maximum(s - s_near[:, None], 0.0))
-        v_prof = np.where(ahead, brake, np.inf).min(1)
-        v_end = np.sqrt(v_arr**2 + 2.0 * c.max_accel * np.maximum(total - s_near, 0.0))
+        two_a = 2.0 * c.max_accel
+        v_lim = self._speed_limit(kabs)
+        ds = s - s_near[:, None]
+        brake = np.sqrt(v_lim * v_lim + two_a * np.maximum(ds, 0.0))
+        v_prof = np.where(ds >= 0.0, brake, np.inf).min(1)
+        v_end = np.sqrt(v_arr * v_arr + two_a * np.maximum(total - s_near, 0.0))
         v_des = np.minimum(np.minimum(v_prof, v_end), self.max_speed)
 
         # Forward or backwards: whichever face points along the path (with hysteresis).
-        rel = target - xy
-        bearing = np.arctan2(rel[:, 1], rel[:, 0])
-        err_fwd = wrap_angle(bearing - th)
+        rx, ry = tx - x, ty - y
+        err_fwd = _wrap(np.arctan2(ry, rx) - th)
         # Stateless hysteresis from the measured motion: keep the current driving
         # direction unless the path clearly lies on the other side.
-        moving = np.abs(v) > 0.05
-        hyst = np.where(moving, c.reverse_hysteresis, 0.0)
+        hyst = np.where(np.abs(v) > 0.05, c.reverse_hysteresis, 0.0)
         thresh = 0.5 * np.pi + np.where(v < 0, -hyst, hyst)
         rev = np.abs(err_fwd) > thresh
         sgn = np.where(rev, -1.0, 1.0)
-        alpha = wrap_angle(err_fwd + np.where(rev, np.pi, 0.0))  # error of the driving face
+        alpha = _wrap(err_fwd + np.where(rev, np.pi, 0.0))  # error of the driving face
 
         # Pure pursuit: κ = 2 sin α / distance to the target point.
-        dist_t = np.maximum(np.hypot(rel[:, 0], rel[:, 1]), 1e-9)
+        dist_t = np.maximum(np.hypot(rx, ry), 1e-9)
         kappa = 2.0 * np.sin(alpha) / dist_t
-        v_cmd = v_des * np.clip(np.cos(alpha), 0.0, 1.0)
-        v_cmd = np.minimum(v_cmd, self.speed_limit(kappa))
-        v_cmd = np.where(np.abs(alpha) > c.turn_in_place_angle, 0.0, v_cmd)
+        v_cmd = v_des * np.minimum(np.maximum(np.cos(alpha), 0.0), 1.0)
+        v_cmd = np.minimum(v_cmd, self._speed_limit(np.abs(kappa)))
+        spin = np.abs(alpha) > c.turn_in_place_angle
+        v_cmd = np.where(spin, 0.0, v_cmd)
         # Acceleration limit relative to the measured speed (in the driving direction).
         v_meas = sgn * v
-        v_cmd = np.clip(v_cmd, v_meas - c.max_accel * dt, v_meas + c.max_accel * dt)
+        dv = c.max_accel * dt
+        v_cmd = np.minimum(np.maximum(v_cmd, v_meas - dv), v_meas + dv)
         v_cmd = np.maximum(v_cmd, 0.0)
-        omega = v_cmd * kappa
-        omega = np.where(np.abs(alpha) > c.turn_in_place_angle, c.heading_gain * alpha, omega)
+        omega = np.where(spin, c.heading_gain * alpha, v_cmd * kappa)
         # If braking cannot bring v under sqrt(a_lat/κ) this frame, widen the turn instead:
         # |v ω| <= a_lat keeps the lateral acceleration (and v <= sqrt(a_lat/κ)) in bounds.
         w_cap = c.max_lat_accel / np.maximum(v_cmd, 1e-9)
-        omega = np.clip(omega, -w_cap, w_cap)
+        omega = np.minimum(np.maximum(omega, -w_cap), w_cap)
 
         # At the goal: stop and align with the goal heading (either face).
-        to_goal = np.hypot(goal[:, 0] - xy[:, 0], goal[:, 1] - xy[:, 1])
+        to_goal = np.hypot(goal[:, 0] - x, goal[:, 1] - y)
         done = (to_goal < c.goal_tolerance) | (total <= 1e-12)
-        h_err = wrap_angle(goal[:, 2] - th)
-        h_err = wrap_angle(2.0 * h_err) / 2.0  # nearest of θg, θg + π
+        h_err = _wrap(goal[:, 2] - th)
+        h_err = _wrap(2.0 * h_err) / 2.0  # nearest of θg, θg + π
         v_signed = np.where(done, 0.0, sgn * v_cmd)
         omega = np.where(done, c.heading_gain * h_err, omega)
 
-        w_r = (v_signed + 0.5 * c.axle_length * omega) / c.wheel_radius
-        w_l = (v_signed - 0.5 * c.axle_length * omega) / c.wheel_radius
-        wheels = np.stack([w_r, w_l], 1)
+        wheels = np.empty((B, 2))
+        half = 0.5 * c.axle_length * omega
+        np.divide(v_signed + half, c.wheel_radius, out=wheels[:, 0])
+        np.divide(v_signed - half, c.wheel_radius, out=wheels[:, 1])
         # Saturate by scaling both wheels: keeps the curvature, respects the wheel limit.
-        peak = np.abs(wheels).max(1, keepdims=True)
-        scale = np.where(
-            peak > c.max_wheel_speed, c.max_wheel_speed / np.maximum(peak, 1e-300), 1.0
-        )
-        return np.nan_to_num(wheels * scale)
+        peak = np.maximum(np.abs(wheels[:, 0]), np.abs(wheels[:, 1]))
+        if (peak > c.max_wheel_speed).any():
+            scale = np.where(
+                peak > c.max_wheel_speed, c.max_wheel_speed / np.maximum(peak, 1e-300), 1.0
+            )
+            wheels *= scale[:, None]
+        return _finite(wheels)
