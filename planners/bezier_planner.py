@@ -22,7 +22,6 @@ evaluate all curves, whatever their orders.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
 from functools import lru_cache
 
 import numpy as np
@@ -30,8 +29,8 @@ import numpy as np
 from . import _validate
 from .base import ClearanceConfig, Planner
 from .bezier import bernstein_like_derivatives, check_lambda, signed_curvature
-from .geometry import cumulative_length, segment_distances
-from .path import Path
+from .geometry import cumulative_length_xy, segment_distances_xy
+from .path import Path, PathBatch
 
 
 @dataclasses.dataclass(frozen=True)
@@ -106,56 +105,12 @@ def _basis_stack(lam: float, m: int, N: int) -> np.ndarray:
     return out
 
 
-class PathBatch(Sequence):
-    """B paths stored as stacked arrays; indexing gives a :class:`Path`.
-
-    The controller reads the stacked arrays directly, so nothing is split per robot in the
-    hot loop.
-    """
-
-    def __init__(self, **arrays) -> None:
-        self.points: np.ndarray = arrays["points"]  # (B, m, 2)
-        self.s: np.ndarray = arrays["s"]  # (B, m)
-        self.curvature: np.ndarray = arrays["curvature"]
-        self.heading: np.ndarray = arrays["heading"]
-        self.goal: np.ndarray = arrays["goal"]  # (B, 3)
-        self.clear: np.ndarray = arrays["clear"]  # (B,)
-        self.repaired: np.ndarray = arrays["repaired"]
-        self.min_clearance: np.ndarray = arrays["min_clearance"]
-        self.control_points: np.ndarray = arrays["control_points"]  # (B, N, 2) padded
-        self.order: np.ndarray = arrays["order"]  # (B,) curve order n
-        self.clearance: float = arrays["clearance"]
-        self.lam: float = arrays["lam"]
-        self.planner: str = arrays["planner"]
-
-    def __len__(self) -> int:
-        return self.points.shape[0]
-
-    @property
-    def length(self) -> np.ndarray:
-        return self.s[:, -1]
-
-    def __getitem__(self, i):  # type: ignore[override]
-        if isinstance(i, slice):
-            return [self[j] for j in range(*i.indices(len(self)))]
-        if i < 0:
-            i += len(self)
-        if not 0 <= i < len(self):
-            raise IndexError(i)
-        return Path(
-            points=self.points[i],
-            s=self.s[i],
-            curvature=self.curvature[i],
-            heading=self.heading[i],
-            goal=self.goal[i],
-            clear=bool(self.clear[i]),
-            repaired=bool(self.repaired[i]),
-            min_clearance=float(self.min_clearance[i]),
-            clearance=self.clearance,
-            control_points=self.control_points[i, : self.order[i] + 1],
-            lam=self.lam,
-            planner=self.planner,
-        )
+@lru_cache(maxsize=64)
+def _value_stack(lam: float, m: int, N: int) -> np.ndarray:
+    """The value rows (N, m, N) of _basis_stack, contiguous (the repair loop needs only these)."""
+    out = np.ascontiguousarray(_basis_stack(lam, m, N)[:, :m])
+    out.setflags(write=False)
+    return out
 
 
 class BezierPlanner(Planner):
@@ -172,148 +127,200 @@ class BezierPlanner(Planner):
         K = min(cfg.max_obstacles, k)
         heading_pts = 1 if cfg.use_goal_heading else 0
         N = 3 + heading_pts + K + cfg.max_inserted * cfg.repair
-        p0 = starts[:, :2]
-        g = goals[:, :2]
-        chord = g - p0
-        dist = np.hypot(chord[:, 0], chord[:, 1])
+        p0x, p0y = starts[:, 0], starts[:, 1]
+        gx, gy = goals[:, 0], goals[:, 1]
+        chx, chy = gx - p0x, gy - p0y
+        dist = np.hypot(chx, chy)
         th, v = starts[:, 2], starts[:, 3]
-        hd = np.stack([np.cos(th), np.sin(th)], axis=1)
+        hx, hy = np.cos(th), np.sin(th)
         # Leave along the velocity; at rest a symmetric robot may leave backwards.
         sgn = np.where(v < 0, -1.0, 1.0)
         if cfg.allow_reverse:
             at_rest = np.abs(v) < cfg.reverse_speed_eps
-            behind = (hd * chord).sum(1) < 0
+            behind = (hx * chx + hy * chy) < 0
             sgn = np.where(at_rest, np.where(behind, -1.0, 1.0), sgn)
         d_ahead = np.minimum(
             cfg.ahead_base + cfg.ahead_gain * np.abs(v), cfg.ahead_max_fraction * dist
         )
-        ctrl = np.zeros((B, N, 2))
-        ctrl[:, 0] = p0
-        ctrl[:, 1] = p0 + (sgn * d_ahead)[:, None] * hd
-        count = np.zeros(B, dtype=np.intp)
+        ctrl = np.empty((B, N, 2))
+        ctrl[:, 0] = starts[:, :2]
+        sd = sgn * d_ahead
+        ctrl[:, 1, 0] = p0x + sd * hx
+        ctrl[:, 1, 1] = p0y + sd * hy
+        rows = np.arange(B)
+        nxt = 2
         if K > 0:
-            safe = np.where(dist > 0, dist, 1.0)
-            rel = obs - p0[:, None, :]
-            proj = (rel * chord[:, None, :]).sum(-1) / safe[:, None]
-            lat = np.abs(rel[..., 0] * chord[:, None, 1] - rel[..., 1] * chord[:, None, 0])
-            lat = lat / safe[:, None]
+            safe = np.where(dist > 0, dist, 1.0)[:, None]
+            relx = obs[..., 0] - p0x[:, None]
+            rely = obs[..., 1] - p0y[:, None]
+            cx, cy = chx[:, None], chy[:, None]
+            proj = (relx * cx + rely * cy) / safe
+            lat = np.abs(relx * cy - rely * cx) / safe
             on_way = (proj > 0) & (proj < dist[:, None]) & (lat < cfg.corridor)
             key = np.where(on_way, lat, np.inf)
             pick = np.argsort(key, axis=1)[:, :K]  # the K obstacles closest to the chord
-            valid = np.isfinite(np.take_along_axis(key, pick, 1))
-            along = np.where(valid, np.take_along_axis(proj, pick, 1), np.inf)
+            r2 = rows[:, None]
+            valid = np.isfinite(key[r2, pick])
+            along = np.where(valid, proj[r2, pick], np.inf)
             order = np.argsort(along, axis=1)  # invalid ones sort last
-            pick = np.take_along_axis(pick, order, 1)
-            count = valid.sum(1)
-            ctrl[:, 2 : 2 + K] = np.take_along_axis(obs, pick[..., None], 1)
-        rows = np.arange(B)
-        nxt = 2 + count
+            pick = pick[r2, order]
+            nxt = 2 + valid.sum(1)
+            ctrl[:, 2 : 2 + K] = obs[r2, pick]
         if cfg.use_goal_heading:
-            gh = np.stack([np.cos(goals[:, 2]), np.sin(goals[:, 2])], axis=1)
             d_b = np.minimum(cfg.behind_distance, cfg.behind_max_fraction * dist)
-            ctrl[rows, nxt] = g - d_b[:, None] * gh
+            gth = goals[:, 2]
+            ctrl[rows, nxt, 0] = gx - d_b * np.cos(gth)
+            ctrl[rows, nxt, 1] = gy - d_b * np.sin(gth)
             nxt = nxt + 1
-        ctrl[rows, nxt] = g
         # Padding repeats the target so unused slots are harmless (their basis columns are 0).
-        col = np.arange(N)
-        ctrl = np.where((col[None, :] > nxt[:, None])[..., None], g[:, None, :], ctrl)
+        pad = np.arange(N) >= (nxt if np.ndim(nxt) == 0 else nxt[:, None])
+        if np.ndim(nxt) == 0:
+            ctrl[:, nxt:] = goals[:, None, :2]
+            nxt = np.full(B, nxt, dtype=np.intp)
+        else:
+            ctrl[pad] = np.repeat(goals[:, :2], pad.sum(1), axis=0)
         return ctrl, nxt
 
     # ------------------------------------------------------------------ repair
-    def _repair(self, ctrl, order, stack, m, obs, p0, g, out, pts):
-        """Push or insert control points until the polyline keeps the clearance."""
+    def _repair(self, ctrl, order, V, m, obs, p0, g, pts):
+        """Push or insert control points until the polyline keeps the clearance.
+
+        pts (B, m, 2) are the current curve samples (V[order] @ ctrl). Returns the
+        repaired (ctrl, order, pts, dist, repaired, changed): changed marks the robots
+        whose polygon was modified.
+        """
         cfg = self.config
         B, N = ctrl.shape[:2]
+        k = obs.shape[1]
         need_c = cfg.clearance
         target = need_c + cfg.repair_margin
         repaired = np.zeros(B, dtype=bool)
-        dist, seg, u, closest = segment_distances(pts, obs)
-        closest = np.array(closest)  # writable: rows are updated in the loop
+        ox, oy = np.ascontiguousarray(obs[..., 0]), np.ascontiguousarray(obs[..., 1])
+        dist, seg, u, cx, cy = segment_distances_xy(
+            np.ascontiguousarray(pts[..., 0]), np.ascontiguousarray(pts[..., 1]), ox, oy
+        )
+        if not cfg.repair:
+            return ctrl, order, pts, dist, repaired, repaired
         # An obstacle within the clearance of an end point cannot be avoided by moving the
         # interior of the curve; it is reported (clear=False) but not chased.
-        d0 = np.hypot(*(obs - p0[:, None, :]).transpose(2, 0, 1))
-        dg = np.hypot(*(obs - g[:, None, :]).transpose(2, 0, 1))
+        d0 = np.hypot(ox - p0[:, :1], oy - p0[:, 1:])
+        dg = np.hypot(ox - g[:, :1], oy - g[:, 1:])
         fixable = (d0 >= need_c) & (dg >= need_c)
-        if not cfg.repair:
-            return ctrl, order, out, pts, dist, repaired
+        viol = (dist < need_c) & fixable
+        act = np.flatnonzero(viol.any(1))
+        if act.size == 0:
+            return ctrl, order, pts, dist, repaired, repaired
+        pts = np.array(pts)  # writable: rows are updated in the loop
         inserted = np.zeros(B, dtype=np.intp)
+        stuck = np.zeros(B, dtype=bool)  # neither pushed nor inserted: stays so for good
         col = np.arange(N)
         last_fixed = 2 if cfg.use_goal_heading else 1  # P_{n-1} sets the hitting angle
+        near_lim = target + 0.25 * need_c
         for _ in range(cfg.max_repair_iters):
-            viol = (dist < need_c) & fixable
-            act = np.flatnonzero(viol.any(1))
-            if act.size == 0:
-                break
             repaired[act] = True
-            j = np.argmin(np.where(viol[act], dist[act], np.inf), axis=1)
-            o = obs[act, j]
-            c = closest[act, j]
-            sj, uj = seg[act, j], u[act, j]
-            away = c - o
-            nrm = np.hypot(away[:, 0], away[:, 1])
-            tan = pts[act, sj + 1] - pts[act, sj]
-            tn = np.maximum(np.hypot(tan[:, 0], tan[:, 1]), 1e-300)
-            normal = np.stack([-tan[:, 1], tan[:, 0]], 1) / tn[:, None]
-            a = np.where((nrm > 1e-9)[:, None], away / np.maximum(nrm, 1e-300)[:, None], normal)
-            bas = stack[order[act]]  # (A, 3m, N); value rows are the first m
-            ai = np.arange(act.size)
-            movable = (col[None, :] >= 2) & (col[None, :] <= (order[act] - last_fixed)[:, None])
+            A = act.size
+            ai = np.arange(A)
+            va = viol[act]
+            da = dist[act]
+            j = np.argmin(np.where(va, da, np.inf), axis=1)
+            ox_a, oy_a = ox[act], oy[act]
+            cx_a, cy_a = cx[act], cy[act]
+            oxj, oyj = ox_a[ai, j], oy_a[ai, j]
+            sa, ua = seg[act], u[act]  # (A, k)
+            sj, uj = sa[ai, j], ua[ai, j]
+            awx, awy = cx_a[ai, j] - oxj, cy_a[ai, j] - oyj
+            nrm = np.hypot(awx, awy)
+            pa = pts[act]
+            tanx = pa[ai, sj + 1, 0] - pa[ai, sj, 0]
+            tany = pa[ai, sj + 1, 1] - pa[ai, sj, 1]
+            tn = np.maximum(np.hypot(tanx, tany), 1e-300)
+            far = nrm > 1e-9
+            nrm_safe = np.maximum(nrm, 1e-300)
+            ajx = np.where(far, awx / nrm_safe, -tany / tn)
+            ajy = np.where(far, awy / nrm_safe, tanx / tn)
+            order_a = order[act]
+            bas = V[order_a]  # (A, m, N)
+            movable = (col >= 2) & (col <= (order_a - last_fixed)[:, None])
             # Weights of every control point at each obstacle's closest polyline point; the
             # polyline point is exactly w @ ctrl, so pushes below are exact to first order.
-            sa, ua = seg[act], u[act]  # (A, k)
-            w_all = (1 - ua)[..., None] * bas[ai[:, None], sa] + ua[..., None] * bas[
-                ai[:, None], sa + 1
-            ]
+            a2 = ai[:, None]
+            w_all = (1 - ua)[..., None] * bas[a2, sa] + ua[..., None] * bas[a2, sa + 1]
             wm_all = np.where(movable[:, None, :], w_all, 0.0)  # (A, k, N)
-            w2 = (wm_all[ai, j] ** 2).sum(1)
+            wj = wm_all[ai, j]
+            w2 = (wj * wj).sum(1)
             # A push whose weight is small would fling the point far away: insert instead.
             push = w2 > 0.15**2
             if push.any():
                 # Least-norm displacement that moves every violated obstacle's closest point
                 # out to the target and does not move it towards obstacles that are nearly
                 # violated (need 0): one small linear solve per robot.
-                da = dist[act][push]
-                away_all = closest[act][push] - obs[act][push]
-                na = np.hypot(away_all[..., 0], away_all[..., 1])
-                a_all = away_all / np.maximum(na, 1e-300)[..., None]
-                a_all[np.arange(a_all.shape[0]), j[push]] = a[push]  # robust worst direction
-                wp = wm_all[push]
-                near = (da < target + 0.25 * need_c) & fixable[act][push]
-                need_all = np.where(near, np.maximum(target - da, 0.0), 0.0)
-                gram = np.einsum("bjn,bln->bjl", wp, wp) * np.einsum("bjd,bld->bjl", a_all, a_all)
+                pi = np.flatnonzero(push)
+                P = pi.size
+                dp = da[pi]
+                ax_all = cx_a[pi] - ox_a[pi]
+                ay_all = cy_a[pi] - oy_a[pi]
+                na = np.maximum(np.hypot(ax_all, ay_all), 1e-300)
+                ax_all /= na
+                ay_all /= na
+                jp = j[pi]
+                pr = np.arange(P)
+                ax_all[pr, jp] = ajx[pi]  # robust worst direction
+                ay_all[pr, jp] = ajy[pi]
+                wp = wm_all[pi]
+                near = (dp < near_lim) & fixable[act[pi]]
+                need_all = np.where(near, np.maximum(target - dp, 0.0), 0.0)
+                gram = np.einsum("bjn,bln->bjl", wp, wp) * (
+                    ax_all[:, :, None] * ax_all[:, None, :]
+                    + ay_all[:, :, None] * ay_all[:, None, :]
+                )
                 gram = gram * (near[:, :, None] & near[:, None, :])
-                kk = gram.shape[1]
                 diag = np.where(near, 1e-4, 1.0)  # inactive rows: lambda = 0
-                gram = gram + diag[:, :, None] * np.eye(kk)
+                gram = gram + diag[:, :, None] * np.eye(k)
                 lam_c = np.linalg.solve(gram, need_all[..., None])[..., 0]
-                delta = np.einsum("bj,bjn,bjd->bnd", lam_c, wp, a_all)
+                lw = lam_c[:, :, None] * wp  # (P, k, N)
+                dlx = np.einsum("bjn,bj->bn", lw, ax_all)
+                dly = np.einsum("bjn,bj->bn", lw, ay_all)
                 # Keep one step bounded when constraints conflict (obstacles too close to
                 # pass between): the next iteration re-linearises.
-                big = np.hypot(delta[..., 0], delta[..., 1]).max(1)
-                scale = np.minimum(1.0, 8.0 * target / np.maximum(big, 1e-300))
-                ctrl[act[push]] += delta * scale[:, None, None]
+                big = np.hypot(dlx, dly).max(1)
+                scale = np.minimum(1.0, 8.0 * target / np.maximum(big, 1e-300))[:, None]
+                rp = act[pi]
+                ctrl[rp, :, 0] += dlx * scale
+                ctrl[rp, :, 1] += dly * scale
             ins = ~push & (inserted[act] < cfg.max_inserted)
             if ins.any():
                 r = act[ins]
                 n_r = order[r]
                 t_star = (sj[ins] + uj[ins]) / (m - 1)
                 pos = np.clip(np.floor(t_star * n_r).astype(np.intp) + 1, 2, n_r + 1 - last_fixed)
-                q = o[ins] + 2.0 * target * a[ins]  # beyond the obstacle, on the path's side
+                # beyond the obstacle, on the path's side
+                qx = oxj[ins] + 2.0 * target * ajx[ins]
+                qy = oyj[ins] + 2.0 * target * ajy[ins]
                 src = col[None, :] - (col[None, :] > pos[:, None])
-                new = np.take_along_axis(ctrl[r], src[..., None], 1)
-                new[np.arange(r.size), pos] = q
+                new = ctrl[r[:, None], src]
+                ri = np.arange(r.size)
+                new[ri, pos, 0] = qx
+                new[ri, pos, 1] = qy
                 ctrl[r] = new
                 order[r] += 1
                 inserted[r] += 1
-            stuck = ~push & ~ins
-            if stuck.all():
+            st = ~push & ~ins
+            if st.all():
                 break
+            stuck[act[st]] = True
             # Re-evaluate only the robots that were modified.
-            out[act] = stack[order[act]] @ ctrl[act]
-            pts = out[:, :m]
-            d_a, s_a, u_a, c_a = segment_distances(pts[act], obs[act])
-            dist[act], seg[act], u[act], closest[act] = d_a, s_a, u_a, c_a
-        return ctrl, order, out, pts, dist, repaired
+            mod = act[~st]
+            pm = V[order[mod]] @ ctrl[mod]
+            pts[mod] = pm
+            d_a, s_a, u_a, cx[mod], cy[mod] = segment_distances_xy(
+                np.ascontiguousarray(pm[..., 0]), np.ascontiguousarray(pm[..., 1]), ox[mod], oy[mod]
+            )
+            dist[mod], seg[mod], u[mod] = d_a, s_a, u_a
+            viol[mod] = (d_a < need_c) & fixable[mod]
+            act = np.flatnonzero(viol.any(1) & ~stuck)
+            if act.size == 0:
+                break
+        return ctrl, order, pts, dist, repaired, repaired
 
     # ------------------------------------------------------------------ API
     def _plan_arrays(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray) -> PathBatch:
@@ -322,33 +329,41 @@ class BezierPlanner(Planner):
         ctrl, order = self._polygon(starts, goals, obs)
         B, N = ctrl.shape[:2]
         stack = _basis_stack(cfg.lam_value, m, N)
-        out = stack[order] @ ctrl  # (B, 3m, 2): points, d/dt, d²/dt²
         p0, g = starts[:, :2], goals[:, :2]
-        zl = (p0 == g).all(1)
-        if zl.any():  # start == goal: exactly zero length (basis rows sum to 1 only to 1 ulp)
-            out[zl] = 0.0
-            out[zl, :m] = p0[zl][:, None, :]
-        pts = out[:, :m]
+        zl = (starts[:, 0] == goals[:, 0]) & (starts[:, 1] == goals[:, 1])
+        any_zl = zl.any()
         repaired = np.zeros(B, dtype=bool)
         if obs.shape[1] > 0:
-            ctrl, order, out, pts, dist, repaired = self._repair(
-                ctrl, order, stack, m, obs, p0, g, out, pts
-            )
+            V = _value_stack(cfg.lam_value, m, N)
+            pts = V[order] @ ctrl
+            if any_zl:
+                pts[zl] = p0[zl][:, None, :]
+            ctrl, order, pts, dist, repaired, _ = self._repair(ctrl, order, V, m, obs, p0, g, pts)
             clear = (dist >= cfg.clearance).all(1)
             dmin = dist.min(1)
         else:
             clear = np.ones(B, dtype=bool)
             dmin = np.full(B, np.inf)
+        out = stack[order] @ ctrl  # (B, 3m, 2): points, d/dt, d²/dt²
+        if any_zl:  # start == goal: exactly zero length (basis rows sum to 1 only to 1 ulp)
+            out[zl] = 0.0
+            out[zl, :m] = p0[zl][:, None, :]
+        pts = out[:, :m]
         d1, d2 = out[:, m : 2 * m], out[:, 2 * m :]
+        d1x, d1y = d1[..., 0], d1[..., 1]
         # At a stationary point (|P'| = 0) the curve leaves along P''; use it for the heading.
-        still = (np.abs(d1) < 1e-12).all(-1, keepdims=True)
-        tan = np.where(still, d2, d1)
-        heading = np.arctan2(tan[..., 1], tan[..., 0])
-        zero = (np.abs(tan) < 1e-12).all(-1)  # zero-length path: keep the goal heading
-        heading = np.where(zero, goals[:, 2:3], heading)
+        still = (np.abs(d1x) < 1e-12) & (np.abs(d1y) < 1e-12)
+        if still.any():
+            tx = np.where(still, d2[..., 0], d1x)
+            ty = np.where(still, d2[..., 1], d1y)
+            heading = np.arctan2(ty, tx)
+            zero = (np.abs(tx) < 1e-12) & (np.abs(ty) < 1e-12)  # zero-length: goal heading
+            heading = np.where(zero, goals[:, 2:3], heading)
+        else:
+            heading = np.arctan2(d1y, d1x)
         return PathBatch(
             points=pts,
-            s=cumulative_length(pts),
+            s=cumulative_length_xy(pts[..., 0], pts[..., 1]),
             curvature=signed_curvature(d1, d2),
             heading=heading,
             goal=goals,

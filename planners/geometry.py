@@ -58,3 +58,53 @@ def segment_distances(points: np.ndarray, obstacles: np.ndarray):
     u_best = u[bi, seg, ki]
     closest = points[bi, seg] + u_best[..., None] * (points[bi, seg + 1] - points[bi, seg])
     return np.sqrt(dist2[bi, seg, ki]), seg, u_best, closest
+
+
+# ---------------------------------------------------------------------------- fast paths
+# The planners call these every frame on small arrays, where numpy's per-call overhead
+# dominates: x and y come as separate arrays, reductions run along the last (contiguous)
+# axis and gathers use flat indices. The arithmetic is the same as in the functions above.
+
+
+def cumulative_length_xy(px: np.ndarray, py: np.ndarray) -> np.ndarray:
+    """cumulative_length for points given as x ``(B, m)`` and y ``(B, m)``."""
+    B, m = px.shape
+    s = np.empty((B, m))
+    s[:, 0] = 0.0
+    np.cumsum(np.hypot(px[:, 1:] - px[:, :-1], py[:, 1:] - py[:, :-1]), axis=1, out=s[:, 1:])
+    return s
+
+
+def segment_distances_xy(px: np.ndarray, py: np.ndarray, ox: np.ndarray, oy: np.ndarray):
+    """segment_distances with x/y split: px, py ``(B, m)`` with m >= 2, ox, oy ``(B, k)``.
+
+    Returns (dist, seg, u, closest x, closest y), each ``(B, k)``.
+    """
+    B, m = px.shape
+    k = ox.shape[1]
+    ax, ay = px[:, None, :-1], py[:, None, :-1]  # (B, 1, m-1)
+    dx = px[:, 1:] - px[:, :-1]
+    dy = py[:, 1:] - py[:, :-1]
+    dd = dx * dx + dy * dy
+    dd = np.where(dd > 0, dd, 1.0)[:, None, :]
+    dx, dy = dx[:, None, :], dy[:, None, :]
+    rx = ox[:, :, None] - ax  # (B, k, m-1)
+    ry = oy[:, :, None] - ay
+    u = (rx * dx + ry * dy) / dd
+    np.maximum(u, 0.0, out=u)
+    np.minimum(u, 1.0, out=u)
+    rx -= u * dx
+    ry -= u * dy
+    rx *= rx
+    ry *= ry
+    rx += ry  # squared distances (B, k, m-1)
+    seg = rx.argmin(axis=2)  # (B, k)
+    flat = seg + np.arange(0, B * k * (m - 1), m - 1).reshape(B, k)
+    u_best = u.reshape(-1)[flat]
+    dist = np.sqrt(rx.reshape(-1)[flat])
+    row = seg + np.arange(0, B * m, m)[:, None]
+    dxs = dx.reshape(-1)[row - np.arange(B)[:, None]]  # dx is (B, m-1)
+    dys = dy.reshape(-1)[row - np.arange(B)[:, None]]
+    cx = px.reshape(-1)[row] + u_best * dxs
+    cy = py.reshape(-1)[row] + u_best * dys
+    return dist, seg, u_best, cx, cy

@@ -97,3 +97,61 @@ def path_from_points(
         clearance=clearance,
         planner=planner,
     )
+
+
+class PathBatch(Sequence):
+    """B paths stored as stacked arrays; indexing gives a :class:`Path`.
+
+    The controller reads the stacked arrays directly, so nothing is split per robot in the
+    hot loop. Paths of different lengths are padded the way the controller pads a list of
+    paths (points, s and heading repeat the last sample, curvature is 0); ``count`` (B,)
+    then holds each robot's number of samples (None: all have m).
+    Bézier-family batches carry padded ``control_points`` (B, N, 2) and orders ``order`` (B,).
+    """
+
+    def __init__(self, **arrays) -> None:
+        self.points: np.ndarray = arrays["points"]  # (B, m, 2)
+        self.s: np.ndarray = arrays["s"]  # (B, m)
+        self.curvature: np.ndarray = arrays["curvature"]
+        self.heading: np.ndarray = arrays["heading"]
+        self.goal: np.ndarray = arrays["goal"]  # (B, 3)
+        self.clear: np.ndarray = arrays["clear"]  # (B,)
+        self.repaired: np.ndarray = arrays["repaired"]
+        self.min_clearance: np.ndarray = arrays["min_clearance"]
+        self.control_points: np.ndarray | None = arrays.get("control_points")  # (B, N, 2)
+        self.order: np.ndarray | None = arrays.get("order")  # (B,) curve order n
+        self.count: np.ndarray | None = arrays.get("count")  # (B,) samples per path
+        self.clearance: float = arrays["clearance"]
+        self.lam: float | None = arrays.get("lam")
+        self.planner: str = arrays["planner"]
+
+    def __len__(self) -> int:
+        return self.points.shape[0]
+
+    @property
+    def length(self) -> np.ndarray:
+        return self.s[:, -1]
+
+    def __getitem__(self, i):  # type: ignore[override]
+        if isinstance(i, slice):
+            return [self[j] for j in range(*i.indices(len(self)))]
+        if i < 0:
+            i += len(self)
+        if not 0 <= i < len(self):
+            raise IndexError(i)
+        n = self.points.shape[1] if self.count is None else int(self.count[i])
+        cp = self.control_points
+        return Path(
+            points=self.points[i, :n],
+            s=self.s[i, :n],
+            curvature=self.curvature[i, :n],
+            heading=self.heading[i, :n],
+            goal=self.goal[i],
+            clear=bool(self.clear[i]),
+            repaired=bool(self.repaired[i]),
+            min_clearance=float(self.min_clearance[i]),
+            clearance=self.clearance,
+            control_points=None if cp is None else cp[i, : self.order[i] + 1],
+            lam=self.lam,
+            planner=self.planner,
+        )
