@@ -257,3 +257,25 @@ def test_command_batch_matches_single():
 def test_controller_rejects_unknown_parameter():
     with pytest.raises(ValueError, match="max_speed"):
         WheelSpeedController(max_speed=2.0)
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_plan_batch_is_plan_for_every_planner(name):
+    # batched planners (and the padded PathBatch they return) give exactly the single paths,
+    # including a zero-length path and obstacles sitting on an end point
+    rng = np.random.default_rng(11)
+    scenes = [random_scene(rng) for _ in range(6)]
+    starts = np.array([s for s, _, _ in scenes])
+    goals = np.array([g for _, g, _ in scenes])
+    obs = np.array([o for _, _, o in scenes])
+    goals[2, :2] = starts[2, :2]
+    obs[3, 0] = starts[3, :2]
+    p = get_planner(name)
+    batch = p.plan_batch(starts, goals, obs)
+    assert len(batch) == 6
+    for b in range(6):
+        single = p.plan(starts[b], goals[b], obs[b])
+        for attr in ("points", "s", "curvature", "heading", "goal"):
+            np.testing.assert_array_equal(getattr(batch[b], attr), getattr(single, attr))
+        assert batch[b].clear == single.clear and batch[b].repaired == single.repaired
+        assert batch[b].min_clearance == single.min_clearance
