@@ -9,14 +9,23 @@ point, two obstacles, ball (no hitting-angle point).
 The paper says the curve "avoids obstacles automatically". It does not: an obstacle used
 as a control point pulls the curve towards itself, and obstacles not on the chord are not
 considered at all. So every path is checked against every obstacle and, if it comes
-closer than the clearance, the polygon is repaired: the movable control points (obstacle
-points and inserted points) are pushed by the least-norm displacement that moves the
-closest curve point out to the clearance (exact to first order, since the curve is
-linear in its control points); when no movable point has enough weight there, an offset
-point is inserted. ``Path.clear`` says whether that worked.
+closer than the clearance, the polygon is repaired with a fixed number of passes
+(``max_repair_iters``) applied to all robots at once: the worst-violated obstacle of each
+robot pushes the movable control points (obstacle points and an inserted point) by the
+least-norm displacement that moves the closest curve sample out to the clearance (exact
+to first order, the curve being linear in its control points). When the movable points
+have too little weight there, one offset point is inserted instead (first pass only).
+``Path.clear`` says whether that worked.
 
-Everything is batched over robots: one gather of a cached basis stack and one matmul
-evaluate all curves, whatever their orders.
+Clearance is checked on the m curve samples: if every sample is at least d from an
+obstacle, every point of the polyline is at least sqrt(d² - h²/4) from it, h being the
+longest polyline segment. ``min_clearance`` is that lower bound (tight to h²/8d, under a
+millimetre here), so it is never optimistic about the polyline the controller tracks.
+
+Everything is batched over robots with fixed-shape arrays: padded control polygons
+(B, N, 3) whose third column is 1 (the basis sums to 1, so one matmul against
+[-2x; -2y; x² + y²] of the obstacles gives all squared distances), per-robot curve
+orders gathered from a cached basis stack, and masks instead of per-robot loops.
 """
 
 from __future__ import annotations
@@ -28,9 +37,16 @@ import numpy as np
 
 from . import _validate
 from .base import ClearanceConfig, Planner
-from .bezier import bernstein_like_derivatives, check_lambda, signed_curvature
-from .geometry import cumulative_length_xy, segment_distances_xy
+from .bezier import bernstein_like_derivatives, check_lambda
 from .path import Path, PathBatch
+
+# Squared distance added for obstacles the repair must ignore (near an end point).
+_IGNORE = 1e30
+# The worst sample is pushed this many times its deficit: its neighbours move less and the
+# closest point shifts, so an exact first-order step usually falls short.
+_OVERSHOOT = 1.6
+# Least basis weight (norm over the movable points) that may push; below it, insert.
+_MIN_WEIGHT2 = 0.15**2
 
 
 @dataclasses.dataclass(frozen=True)
@@ -44,6 +60,9 @@ class BezierConfig(ClearanceConfig):
     Obstacles within ``corridor`` of the start-goal segment become control points (at most
     max_obstacles, the closest to the segment). allow_reverse: a robot at rest may leave
     backwards when the target is behind it (the robot is symmetric).
+    The repair runs max_repair_iters push passes on all robots at once and may insert at
+    most max_inserted (0 or 1) offset point, in the first pass; repair_margin is added to
+    the clearance it aims for.
     """
 
     ahead_base: float = 0.05
@@ -56,8 +75,8 @@ class BezierConfig(ClearanceConfig):
     max_obstacles: int = 4
     num_points: int = 48
     repair: bool = True
-    max_repair_iters: int = 10
-    max_inserted: int = 2
+    max_repair_iters: int = 4
+    max_inserted: int = 1
     repair_margin: float = 0.004
     allow_reverse: bool = True
     reverse_speed_eps: float = 0.05
@@ -66,6 +85,8 @@ class BezierConfig(ClearanceConfig):
         super().__post_init__()
         if self.num_points < 2:
             raise ValueError(f"num_points must be >= 2, got {self.num_points}")
+        if self.max_inserted not in (0, 1):
+            raise ValueError(f"max_inserted must be 0 or 1, got {self.max_inserted}")
 
     @property
     def lam_value(self) -> float:
@@ -88,28 +109,40 @@ class BezierLikeConfig(BezierConfig):
 
 
 @lru_cache(maxsize=64)
-def _basis_stack(lam: float, m: int, N: int) -> np.ndarray:
-    """(N, 3m, N): for each order n < N, rows [basis; d/dt; d²/dt²] zero-padded to N columns.
+def _stacks(lam: float, m: int, N: int) -> tuple[np.ndarray, np.ndarray]:
+    """Basis rows per curve order n < N, zero-padded to N columns (read-only).
 
-    Gathering rows of this stack by each robot's order lets one matmul evaluate curves of
-    different orders at once.
+    V (N, m, N): values on the uniform grid of m points; D (N, 2m, N): [d/dt; d²/dt²].
+    Gathering them by each robot's order lets one matmul evaluate curves of different
+    orders at once.
     """
     t = np.linspace(0.0, 1.0, m)
-    out = np.zeros((N, 3 * m, N))
+    V = np.zeros((N, m, N))
+    D = np.zeros((N, 2 * m, N))
     for n in range(1, N):
         if lam != 0.0 and n < 2:
             continue  # the Bernstein-like basis needs n >= 2; such orders never occur
         b, d1, d2 = bernstein_like_derivatives(n, t, lam)
-        out[n, :, : n + 1] = np.vstack([b, d1, d2])
-    out.setflags(write=False)
-    return out
+        V[n, :, : n + 1] = b
+        D[n, :m, : n + 1] = d1
+        D[n, m:, : n + 1] = d2
+    V.setflags(write=False)
+    D.setflags(write=False)
+    return V, D
 
 
 @lru_cache(maxsize=64)
-def _value_stack(lam: float, m: int, N: int) -> np.ndarray:
-    """The value rows (N, m, N) of _basis_stack, contiguous (the repair loop needs only these)."""
-    out = np.ascontiguousarray(_basis_stack(lam, m, N)[:, :m])
-    out.setflags(write=False)
+def _indices(B: int, N: int, m: int, k: int) -> tuple[np.ndarray, ...]:
+    """Index helpers for a batch shape (read-only): rows, polygon columns, flat row offsets."""
+    out = (
+        np.arange(B),
+        np.arange(N),
+        np.arange(N) >= 2,
+        np.arange(B) * (m * k),
+        np.arange(B)[:, None],
+    )
+    for a in out:
+        a.setflags(write=False)
     return out
 
 
@@ -121,256 +154,232 @@ class BezierPlanner(Planner):
 
     # ------------------------------------------------------------------ polygon
     def _polygon(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray):
-        """Padded control polygons (B, N, 2) and curve orders (B,)."""
+        """Padded polygons (B, N, 3) (third column 1), orders (B,), squared chord (B,).
+
+        Also returns the obstacle matrix OA (B, 3, k) = [-2x; -2y; x² + y²] with the
+        squared norm raised by _IGNORE for obstacles within the clearance of an end point
+        (no interior change can clear them), and which obstacles are so (B, k) or None.
+        """
         cfg = self.config
         B, k = starts.shape[0], obs.shape[1]
         K = min(cfg.max_obstacles, k)
-        heading_pts = 1 if cfg.use_goal_heading else 0
-        N = 3 + heading_pts + K + cfg.max_inserted * cfg.repair
-        p0x, p0y = starts[:, 0], starts[:, 1]
-        gx, gy = goals[:, 0], goals[:, 1]
+        hp = 1 if cfg.use_goal_heading else 0
+        N = 3 + hp + K + (cfg.max_inserted if cfg.repair else 0)
+        rows = _indices(B, N, cfg.num_points, k)[0]
+        p0x, p0y, th, v = starts.T
+        gx, gy, gth = goals.T
         chx, chy = gx - p0x, gy - p0y
-        dist = np.hypot(chx, chy)
-        th, v = starts[:, 2], starts[:, 3]
+        dd = chx * chx + chy * chy
+        dist = np.sqrt(dd)
         hx, hy = np.cos(th), np.sin(th)
         # Leave along the velocity; at rest a symmetric robot may leave backwards.
-        sgn = np.where(v < 0, -1.0, 1.0)
+        rev = v < 0
+        av = np.abs(v)
         if cfg.allow_reverse:
-            at_rest = np.abs(v) < cfg.reverse_speed_eps
-            behind = (hx * chx + hy * chy) < 0
-            sgn = np.where(at_rest, np.where(behind, -1.0, 1.0), sgn)
-        d_ahead = np.minimum(
-            cfg.ahead_base + cfg.ahead_gain * np.abs(v), cfg.ahead_max_fraction * dist
-        )
-        ctrl = np.empty((B, N, 2))
-        ctrl[:, 0] = starts[:, :2]
-        sd = sgn * d_ahead
+            rev = np.where(av < cfg.reverse_speed_eps, hx * chx + hy * chy < 0, rev)
+        d_ahead = np.minimum(cfg.ahead_base + cfg.ahead_gain * av, cfg.ahead_max_fraction * dist)
+        sd = np.where(rev, -d_ahead, d_ahead)
+        ctrl = np.empty((B, N, 3))
+        ctrl[:, :, 2] = 1.0
+        ctrl[:, 2:, :2] = goals[:, None, :2]
+        ctrl[:, 0, :2] = starts[:, :2]
         ctrl[:, 1, 0] = p0x + sd * hx
         ctrl[:, 1, 1] = p0y + sd * hy
-        rows = np.arange(B)
-        nxt = 2
-        if K > 0:
-            safe = np.where(dist > 0, dist, 1.0)[:, None]
-            relx = obs[..., 0] - p0x[:, None]
-            rely = obs[..., 1] - p0y[:, None]
+        nv = 0
+        OA = ignored = None
+        if k:
+            ox, oy = obs[..., 0], obs[..., 1]
+            relx = ox - p0x[:, None]
+            rely = oy - p0y[:, None]
             cx, cy = chx[:, None], chy[:, None]
-            proj = (relx * cx + rely * cy) / safe
-            lat = np.abs(relx * cy - rely * cx) / safe
-            on_way = (proj > 0) & (proj < dist[:, None]) & (lat < cfg.corridor)
-            key = np.where(on_way, lat, np.inf)
-            pick = np.argsort(key, axis=1)[:, :K]  # the K obstacles closest to the chord
+            # Along the chord and across it, both scaled by |chord| (compared likewise).
+            proj = relx * cx + rely * cy
+            lat = np.abs(relx * cy - rely * cx)
+            on_way = (proj > 0) & (proj < dd[:, None]) & (lat < cfg.corridor * dist[:, None])
+            if k > K and (on_way.sum(1) > K).any():
+                # keep the K closest to the chord
+                key = np.where(on_way, lat, np.inf)
+                on_way &= key <= np.sort(key, axis=1)[:, K - 1 : K]
+            pick = np.argsort(np.where(on_way, proj, np.inf), axis=1, kind="stable")[:, :K]
             r2 = rows[:, None]
-            valid = np.isfinite(key[r2, pick])
-            along = np.where(valid, proj[r2, pick], np.inf)
-            order = np.argsort(along, axis=1)  # invalid ones sort last
-            pick = pick[r2, order]
-            nxt = 2 + valid.sum(1)
-            ctrl[:, 2 : 2 + K] = obs[r2, pick]
-        if cfg.use_goal_heading:
+            valid = on_way[r2, pick]
+            nv = valid.sum(1)
+            ctrl[:, 2 : 2 + K, :2] = np.where(valid[..., None], obs[r2, pick], goals[:, None, :2])
+            R2 = cfg.clearance**2
+            dgx, dgy = relx - cx, rely - cy
+            ignored = (relx * relx + rely * rely < R2) | (dgx * dgx + dgy * dgy < R2)
+            OA = np.empty((B, 3, k))
+            np.multiply(ox, -2.0, out=OA[:, 0])
+            np.multiply(oy, -2.0, out=OA[:, 1])
+            o2 = OA[:, 2]
+            np.multiply(ox, ox, out=o2)
+            o2 += oy * oy
+            if ignored.any():
+                np.add(o2, _IGNORE, out=o2, where=ignored)
+            else:
+                ignored = None
+        if hp:
             d_b = np.minimum(cfg.behind_distance, cfg.behind_max_fraction * dist)
-            gth = goals[:, 2]
-            ctrl[rows, nxt, 0] = gx - d_b * np.cos(gth)
-            ctrl[rows, nxt, 1] = gy - d_b * np.sin(gth)
-            nxt = nxt + 1
-        # Padding repeats the target so unused slots are harmless (their basis columns are 0).
-        pad = np.arange(N) >= (nxt if np.ndim(nxt) == 0 else nxt[:, None])
-        if np.ndim(nxt) == 0:
-            ctrl[:, nxt:] = goals[:, None, :2]
-            nxt = np.full(B, nxt, dtype=np.intp)
-        else:
-            ctrl[pad] = np.repeat(goals[:, :2], pad.sum(1), axis=0)
-        return ctrl, nxt
-
-    # ------------------------------------------------------------------ repair
-    def _repair(self, ctrl, order, V, m, obs, p0, g, pts):
-        """Push or insert control points until the polyline keeps the clearance.
-
-        pts (B, m, 2) are the current curve samples (V[order] @ ctrl). Returns the
-        repaired (ctrl, order, pts, dist, repaired, changed): changed marks the robots
-        whose polygon was modified.
-        """
-        cfg = self.config
-        B, N = ctrl.shape[:2]
-        k = obs.shape[1]
-        need_c = cfg.clearance
-        target = need_c + cfg.repair_margin
-        repaired = np.zeros(B, dtype=bool)
-        ox, oy = np.ascontiguousarray(obs[..., 0]), np.ascontiguousarray(obs[..., 1])
-        dist, seg, u, cx, cy = segment_distances_xy(
-            np.ascontiguousarray(pts[..., 0]), np.ascontiguousarray(pts[..., 1]), ox, oy
-        )
-        if not cfg.repair:
-            return ctrl, order, pts, dist, repaired, repaired
-        # An obstacle within the clearance of an end point cannot be avoided by moving the
-        # interior of the curve; it is reported (clear=False) but not chased.
-        d0 = np.hypot(ox - p0[:, :1], oy - p0[:, 1:])
-        dg = np.hypot(ox - g[:, :1], oy - g[:, 1:])
-        fixable = (d0 >= need_c) & (dg >= need_c)
-        viol = (dist < need_c) & fixable
-        act = np.flatnonzero(viol.any(1))
-        if act.size == 0:
-            return ctrl, order, pts, dist, repaired, repaired
-        pts = np.array(pts)  # writable: rows are updated in the loop
-        inserted = np.zeros(B, dtype=np.intp)
-        stuck = np.zeros(B, dtype=bool)  # neither pushed nor inserted: stays so for good
-        col = np.arange(N)
-        last_fixed = 2 if cfg.use_goal_heading else 1  # P_{n-1} sets the hitting angle
-        near_lim = target + 0.25 * need_c
-        for _ in range(cfg.max_repair_iters):
-            repaired[act] = True
-            A = act.size
-            ai = np.arange(A)
-            va = viol[act]
-            da = dist[act]
-            j = np.argmin(np.where(va, da, np.inf), axis=1)
-            ox_a, oy_a = ox[act], oy[act]
-            cx_a, cy_a = cx[act], cy[act]
-            oxj, oyj = ox_a[ai, j], oy_a[ai, j]
-            sa, ua = seg[act], u[act]  # (A, k)
-            sj, uj = sa[ai, j], ua[ai, j]
-            awx, awy = cx_a[ai, j] - oxj, cy_a[ai, j] - oyj
-            nrm = np.hypot(awx, awy)
-            pa = pts[act]
-            tanx = pa[ai, sj + 1, 0] - pa[ai, sj, 0]
-            tany = pa[ai, sj + 1, 1] - pa[ai, sj, 1]
-            tn = np.maximum(np.hypot(tanx, tany), 1e-300)
-            far = nrm > 1e-9
-            nrm_safe = np.maximum(nrm, 1e-300)
-            ajx = np.where(far, awx / nrm_safe, -tany / tn)
-            ajy = np.where(far, awy / nrm_safe, tanx / tn)
-            order_a = order[act]
-            bas = V[order_a]  # (A, m, N)
-            movable = (col >= 2) & (col <= (order_a - last_fixed)[:, None])
-            # Weights of every control point at each obstacle's closest polyline point; the
-            # polyline point is exactly w @ ctrl, so pushes below are exact to first order.
-            a2 = ai[:, None]
-            w_all = (1 - ua)[..., None] * bas[a2, sa] + ua[..., None] * bas[a2, sa + 1]
-            wm_all = np.where(movable[:, None, :], w_all, 0.0)  # (A, k, N)
-            wj = wm_all[ai, j]
-            w2 = (wj * wj).sum(1)
-            # A push whose weight is small would fling the point far away: insert instead.
-            push = w2 > 0.15**2
-            if push.any():
-                # Least-norm displacement that moves every violated obstacle's closest point
-                # out to the target and does not move it towards obstacles that are nearly
-                # violated (need 0): one small linear solve per robot.
-                pi = np.flatnonzero(push)
-                P = pi.size
-                dp = da[pi]
-                ax_all = cx_a[pi] - ox_a[pi]
-                ay_all = cy_a[pi] - oy_a[pi]
-                na = np.maximum(np.hypot(ax_all, ay_all), 1e-300)
-                ax_all /= na
-                ay_all /= na
-                jp = j[pi]
-                pr = np.arange(P)
-                ax_all[pr, jp] = ajx[pi]  # robust worst direction
-                ay_all[pr, jp] = ajy[pi]
-                wp = wm_all[pi]
-                near = (dp < near_lim) & fixable[act[pi]]
-                need_all = np.where(near, np.maximum(target - dp, 0.0), 0.0)
-                gram = np.einsum("bjn,bln->bjl", wp, wp) * (
-                    ax_all[:, :, None] * ax_all[:, None, :]
-                    + ay_all[:, :, None] * ay_all[:, None, :]
-                )
-                gram = gram * (near[:, :, None] & near[:, None, :])
-                diag = np.where(near, 1e-4, 1.0)  # inactive rows: lambda = 0
-                gram = gram + diag[:, :, None] * np.eye(k)
-                lam_c = np.linalg.solve(gram, need_all[..., None])[..., 0]
-                lw = lam_c[:, :, None] * wp  # (P, k, N)
-                dlx = np.einsum("bjn,bj->bn", lw, ax_all)
-                dly = np.einsum("bjn,bj->bn", lw, ay_all)
-                # Keep one step bounded when constraints conflict (obstacles too close to
-                # pass between): the next iteration re-linearises.
-                big = np.hypot(dlx, dly).max(1)
-                scale = np.minimum(1.0, 8.0 * target / np.maximum(big, 1e-300))[:, None]
-                rp = act[pi]
-                ctrl[rp, :, 0] += dlx * scale
-                ctrl[rp, :, 1] += dly * scale
-            ins = ~push & (inserted[act] < cfg.max_inserted)
-            if ins.any():
-                r = act[ins]
-                n_r = order[r]
-                t_star = (sj[ins] + uj[ins]) / (m - 1)
-                pos = np.clip(np.floor(t_star * n_r).astype(np.intp) + 1, 2, n_r + 1 - last_fixed)
-                # beyond the obstacle, on the path's side
-                qx = oxj[ins] + 2.0 * target * ajx[ins]
-                qy = oyj[ins] + 2.0 * target * ajy[ins]
-                src = col[None, :] - (col[None, :] > pos[:, None])
-                new = ctrl[r[:, None], src]
-                ri = np.arange(r.size)
-                new[ri, pos, 0] = qx
-                new[ri, pos, 1] = qy
-                ctrl[r] = new
-                order[r] += 1
-                inserted[r] += 1
-            st = ~push & ~ins
-            if st.all():
-                break
-            stuck[act[st]] = True
-            # Re-evaluate only the robots that were modified.
-            mod = act[~st]
-            pm = V[order[mod]] @ ctrl[mod]
-            pts[mod] = pm
-            d_a, s_a, u_a, cx[mod], cy[mod] = segment_distances_xy(
-                np.ascontiguousarray(pm[..., 0]), np.ascontiguousarray(pm[..., 1]), ox[mod], oy[mod]
-            )
-            dist[mod], seg[mod], u[mod] = d_a, s_a, u_a
-            viol[mod] = (d_a < need_c) & fixable[mod]
-            act = np.flatnonzero(viol.any(1) & ~stuck)
-            if act.size == 0:
-                break
-        return ctrl, order, pts, dist, repaired, repaired
+            slot = 2 + nv
+            ctrl[rows, slot, 0] = gx - d_b * np.cos(gth)
+            ctrl[rows, slot, 1] = gy - d_b * np.sin(gth)
+        order = np.asarray(2 + hp + nv, dtype=np.intp)
+        if order.ndim == 0:
+            order = np.full(B, order)
+        return ctrl, order, dd, OA, ignored
 
     # ------------------------------------------------------------------ API
     def _plan_arrays(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray) -> PathBatch:
         cfg = self.config
         m = cfg.num_points
-        ctrl, order = self._polygon(starts, goals, obs)
-        B, N = ctrl.shape[:2]
-        stack = _basis_stack(cfg.lam_value, m, N)
-        p0, g = starts[:, :2], goals[:, :2]
-        zl = (starts[:, 0] == goals[:, 0]) & (starts[:, 1] == goals[:, 1])
+        B, k = starts.shape[0], obs.shape[1]
+        ctrl, order, dd, OA, ignored = self._polygon(starts, goals, obs)
+        N = ctrl.shape[1]
+        V, D = _stacks(cfg.lam_value, m, N)
+        rows, col, col2, base, r2 = _indices(B, N, m, k)
+        R2 = cfg.clearance**2
+        zl = dd == 0.0
         any_zl = zl.any()
-        repaired = np.zeros(B, dtype=bool)
-        if obs.shape[1] > 0:
-            V = _value_stack(cfg.lam_value, m, N)
-            pts = V[order] @ ctrl
-            if any_zl:
-                pts[zl] = p0[zl][:, None, :]
-            ctrl, order, pts, dist, repaired, _ = self._repair(ctrl, order, V, m, obs, p0, g, pts)
-            clear = (dist >= cfg.clearance).all(1)
-            dmin = dist.min(1)
-        else:
-            clear = np.ones(B, dtype=bool)
-            dmin = np.full(B, np.inf)
-        out = stack[order] @ ctrl  # (B, 3m, 2): points, d/dt, d²/dt²
+        Vg = V[order]
+        pts = Vg @ ctrl  # (B, m, 3); the third column is 1 (to an ulp)
         if any_zl:  # start == goal: exactly zero length (basis rows sum to 1 only to 1 ulp)
-            out[zl] = 0.0
-            out[zl, :m] = p0[zl][:, None, :]
-        pts = out[:, :m]
-        d1, d2 = out[:, m : 2 * m], out[:, 2 * m :]
-        d1x, d1y = d1[..., 0], d1[..., 1]
-        # At a stationary point (|P'| = 0) the curve leaves along P''; use it for the heading.
-        still = (np.abs(d1x) < 1e-12) & (np.abs(d1y) < 1e-12)
+            pts[zl, :, :2] = starts[zl, None, :2]
+        repaired = np.zeros(B, dtype=bool)
+        iters = cfg.max_repair_iters if (cfg.repair and k) else 0
+        last_fixed = 2 if cfg.use_goal_heading else 1  # P_{n-1} sets the hitting angle
+        movable = None
+        inserted = np.zeros(B, dtype=bool)
+        near_gap = 0.25 * cfg.clearance
+        for it in range(iters + 1):
+            px, py = pts[..., 0], pts[..., 1]
+            hx = px[:, 1:] - px[:, :-1]
+            hy = py[:, 1:] - py[:, :-1]
+            h2 = hx * hx + hy * hy
+            allow = 0.25 * h2.max(1)  # sampling allowance: polyline >= sqrt(d² - h²/4)
+            if not k:
+                break
+            pp = px * px + py * py
+            d2 = pts @ OA  # (B, m, k): |o|² - 2 p·o (+ _IGNORE)
+            d2 += pp[:, :, None]
+            flat = d2.reshape(B, -1).argmin(1)
+            dmin2 = d2.reshape(-1)[flat + base]
+            viol = dmin2 < R2 + allow
+            if it == iters or not viol.any():
+                break
+            if it == 0:
+                repaired = viol
+                movable = col2 & (col <= (order - last_fixed)[:, None])
+            i = flat // k
+            j = flat - i * k
+            target = np.sqrt(R2 + allow) + cfg.repair_margin
+            # The two worst obstacles: the worst one, and the nearest other one.
+            d2[rows, :, j] = _IGNORE
+            flat2 = d2.reshape(B, -1).argmin(1)
+            db2 = d2.reshape(-1)[flat2 + base]
+            i2 = flat2 // k
+            j2 = flat2 - i2 * k
+            da = np.sqrt(np.maximum(dmin2, 1e-24))
+            db = np.sqrt(np.maximum(db2, 1e-24))
+            a1 = pts[rows, i, :2] - obs[rows, j]  # obstacle -> closest sample
+            a2 = pts[rows, i2, :2] - obs[rows, j2]
+            u1 = a1 / da[:, None]
+            u2 = a2 / db[:, None]
+            if (dmin2 < allow).any():
+                # The obstacle sits on the curve (within one sample spacing): push sideways.
+                tan = pts[rows, np.minimum(i + 1, m - 1), :2] - pts[rows, np.maximum(i - 1, 0), :2]
+                tx, ty = tan[:, 0], tan[:, 1]
+                side = np.where(a1[:, 1] * tx - a1[:, 0] * ty < 0, -1.0, 1.0)
+                side /= np.maximum(np.sqrt(tx * tx + ty * ty), 1e-300)
+                sideways = np.empty_like(u1)
+                sideways[:, 0] = -ty * side
+                sideways[:, 1] = tx * side
+                u1 = np.where((dmin2 < allow)[:, None], sideways, u1)
+            w1 = Vg[rows, i] * movable  # weights of the movable points at those samples
+            w2 = Vg[rows, i2] * movable
+            g11 = (w1 * w1).sum(1)
+            push = viol & (g11 > _MIN_WEIGHT2)
+            # Least-norm displacement moving the worst sample out to the target and the
+            # second one (if nearly violated) to the target or not at all, to first order:
+            # a 2 x 2 Gram system solved in closed form.
+            second = push & (db < target + near_gap)
+            n1 = np.where(push, (target - da) * _OVERSHOOT, 0.0)
+            n2 = np.where(second, np.maximum(target - db, 0.0), 0.0)
+            g12 = np.where(second, (w1 * w2).sum(1) * (u1 * u2).sum(1), 0.0)
+            g22 = np.where(second, (w2 * w2).sum(1) + 1e-4, 1.0)
+            g11 += 1e-4
+            det = g11 * g22 - g12 * g12
+            l1 = (g22 * n1 - g12 * n2) / det
+            l2 = (g11 * n2 - g12 * n1) / det
+            delta = (l1[:, None] * w1)[:, :, None] * u1[:, None, :]
+            delta += (l2[:, None] * w2)[:, :, None] * u2[:, None, :]
+            # Keep one step bounded when constraints conflict (obstacles too close to pass
+            # between): the next pass re-linearises.
+            big = np.abs(delta).reshape(B, -1).max(1)
+            delta *= np.minimum(1.0, 8.0 * target / np.maximum(big, 1e-300))[:, None, None]
+            if cfg.max_inserted:
+                ins = viol & ~push & ~inserted
+                if ins.any():
+                    inserted = inserted | ins
+                    # One offset point beyond the obstacle, on the path's side, between the
+                    # control points around the closest sample (a precomputed shuffle).
+                    pos = np.floor(i * (1.0 / (m - 1)) * order).astype(np.intp) + 1
+                    pos = np.minimum(np.maximum(pos, 2), order + 1 - last_fixed)
+                    pos = np.where(ins, pos, N - 1)  # N - 1 is padding for the others
+                    q = obs[rows, j] + (2.0 * target)[:, None] * u1
+                    q = np.where(ins[:, None], q, goals[:, :2])
+                    ctrl = ctrl[r2, col - (col > pos[:, None])]
+                    ctrl[rows, pos, :2] = q
+                    order = order + ins
+                    Vg = V[order]
+                    movable = col2 & (col <= (order - last_fixed)[:, None])
+            ctrl[:, :, :2] += delta
+            pts = Vg @ ctrl
+            if any_zl:
+                pts[zl, :, :2] = starts[zl, None, :2]
+
+        # Derivatives and curvature once, from the cached derivative rows.
+        der = D[order] @ ctrl  # (B, 2m, 3)
+        if any_zl:
+            der[zl] = 0.0
+        d1x, d1y = der[:, :m, 0], der[:, :m, 1]
+        d2x, d2y = der[:, m:, 0], der[:, m:, 1]
+        sp2 = d1x * d1x + d1y * d1y
+        kappa = np.zeros((B, m))
+        # Where the curve is stationary (|P'| = 0) the curvature is undefined: 0 there.
+        np.divide(d1x * d2y - d1y * d2x, sp2 * np.sqrt(sp2), out=kappa, where=sp2 > 1e-200)
+        still = sp2 < 1e-24
         if still.any():
-            tx = np.where(still, d2[..., 0], d1x)
-            ty = np.where(still, d2[..., 1], d1y)
+            # At a stationary point the curve leaves along P''; zero length: goal heading.
+            tx, ty = np.where(still, d2x, d1x), np.where(still, d2y, d1y)
             heading = np.arctan2(ty, tx)
-            zero = (np.abs(tx) < 1e-12) & (np.abs(ty) < 1e-12)  # zero-length: goal heading
+            zero = (np.abs(tx) < 1e-12) & (np.abs(ty) < 1e-12)
             heading = np.where(zero, goals[:, 2:3], heading)
         else:
             heading = np.arctan2(d1y, d1x)
+        s = np.empty((B, m))
+        s[:, 0] = 0.0
+        np.cumsum(np.sqrt(h2), axis=1, out=s[:, 1:])
+        if k:
+            lb2 = dmin2 - allow
+            clear = lb2 >= R2
+            if ignored is not None:  # obstacles on an end point count, and are not clear
+                clear &= ~ignored.any(1)
+                raw = np.where(ignored[:, None, :], d2 - _IGNORE, d2).reshape(B, -1).min(1)
+                lb2 = np.minimum(lb2, raw - allow)
+            dmin = np.sqrt(np.maximum(lb2, 0.0))
+        else:
+            clear = np.ones(B, dtype=bool)
+            dmin = np.full(B, np.inf)
         return PathBatch(
-            points=pts,
-            s=cumulative_length_xy(pts[..., 0], pts[..., 1]),
-            curvature=signed_curvature(d1, d2),
+            points=pts[..., :2],
+            s=s,
+            curvature=kappa,
             heading=heading,
             goal=goals,
             clear=clear,
             repaired=repaired,
             min_clearance=dmin,
-            control_points=ctrl,
+            control_points=ctrl[..., :2],
             order=order,
             clearance=cfg.clearance,
             lam=cfg.lam_value,
