@@ -6,7 +6,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from mirosot_sim.cli import scene
+from mirosot_sim.cli import match, scene
 from mirosot_sim.config import ConfigError
 
 
@@ -26,6 +26,7 @@ def build_parser() -> argparse.ArgumentParser:
         epilog="Run 'mirosot COMMAND --help' for the options of each command.",
     )
     sub = parser.add_subparsers(title="commands", metavar="COMMAND", parser_class=_Parser)
+    match.add_parser(sub)
     scene.add_parser(sub)
     return parser
 

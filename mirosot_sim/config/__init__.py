@@ -1,12 +1,13 @@
 """Configs: TOML files loaded into frozen, typed, range-checked objects."""
 
 from mirosot_sim.config.fields import ConfigError
-from mirosot_sim.config.loader import available, config_dir, load_league
+from mirosot_sim.config.loader import available, config_dir, load_league, load_planner_params
 from mirosot_sim.config.schema import (
     GRAVITY,
     BallConfig,
     FormationsConfig,
     LeagueConfig,
+    MatchConfig,
     PhysicsConfig,
     PitchConfig,
     RobotConfig,
@@ -19,6 +20,7 @@ __all__ = [
     "ConfigError",
     "FormationsConfig",
     "LeagueConfig",
+    "MatchConfig",
     "PhysicsConfig",
     "PitchConfig",
     "RobotConfig",
@@ -26,4 +28,5 @@ __all__ = [
     "available",
     "config_dir",
     "load_league",
+    "load_planner_params",
 ]

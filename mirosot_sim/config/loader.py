@@ -150,3 +150,16 @@ def check_league(cfg: LeagueConfig, path: Path | str) -> None:
                     f"{path}: key '{key}[{i}]' must stand outside the centre "
                     f"circle (>= {keep_out:.1f} cm from the spot), got ({fx}, {fy})"
                 )
+
+
+def load_planner_params(path: str | Path | None = None) -> dict[str, dict[str, Any]]:
+    """Per-planner parameter tables (and ``controller``) from ``configs/planners.toml``.
+
+    Tables are checked when a planner is built from them; this only checks the shape.
+    """
+    path = Path(path) if path is not None else config_dir() / "planners.toml"
+    table = read_toml(path)
+    for key, value in table.items():
+        if not isinstance(value, dict):
+            raise ConfigError(f"{path}: key '{key}' must be a table of parameters, got {value!r}")
+    return table

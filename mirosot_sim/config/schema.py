@@ -108,6 +108,14 @@ class FormationsConfig:
 
 
 @dataclass(frozen=True)
+class MatchConfig:
+    """What the teams see: vision noise on every robot and the ball (per frame, seeded)."""
+
+    vision_noise_mm: float = num(1.0, 0.0, 50.0)
+    vision_noise_deg: float = num(0.5, 0.0, 30.0)
+
+
+@dataclass(frozen=True)
 class LeagueConfig:
     """A league: pitch, team size, rules, physics and the robot and ball it plays with."""
 
@@ -119,4 +127,5 @@ class LeagueConfig:
     rules: RulesConfig = field(default_factory=RulesConfig)
     physics: PhysicsConfig = field(default_factory=PhysicsConfig)
     formations: FormationsConfig = field(default_factory=FormationsConfig)
+    match: MatchConfig = field(default_factory=MatchConfig)
     source: Path | None = None

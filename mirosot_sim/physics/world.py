@@ -164,6 +164,7 @@ class World:
     def _refresh(self) -> None:
         """Re-read every body's state into ``self._snap``."""
         self._io.read()
+        self._state = None
 
     # --- set-up ------------------------------------------------------------------------
 
@@ -237,6 +238,7 @@ class World:
         self._check_finite(f"robot {team} {index}", left=left, right=right)
         m = self.robot.max_wheel_speed
         self._cmd[i] = np.clip((left, right), -m, m)
+        self._state = None
 
     def set_team_wheel_speeds(self, team: str, speeds: np.ndarray) -> None:
         """All set-points of one team at once: (n, 2) [left, right] rad/s."""
@@ -254,6 +256,7 @@ class World:
         o = self._offset[team]
         m = self.robot.max_wheel_speed
         np.clip(speeds, -m, m, out=self._cmd[o : o + n])
+        self._state = None
 
     def set_all_wheel_speeds(self, speeds: np.ndarray) -> None:
         """Set-points of every robot, blue first: (n_blue + n_yellow, 2) [left, right] rad/s."""
@@ -271,6 +274,7 @@ class World:
             )
         m = self.robot.max_wheel_speed
         np.clip(speeds, -m, m, out=self._cmd)
+        self._state = None
 
     # --- stepping ----------------------------------------------------------------------
 
@@ -286,6 +290,7 @@ class World:
         for _ in range(int(frames)):
             self._substeps(self.substeps)
         self.frame += int(frames)
+        self._state = None
         self.t = self.frame * self.control_dt
 
     def _substeps(self, k: int) -> None:
@@ -328,7 +333,12 @@ class World:
     # --- reading -----------------------------------------------------------------------
 
     def state(self) -> WorldState:
-        """A snapshot of the ball, the robots and their wheels (copies, read-only)."""
+        """A snapshot of the ball, the robots and their wheels (copies, read-only).
+
+        Snapshots are immutable, so the same one is handed out until the world changes.
+        """
+        if self._state is not None:
+            return self._state
         snap = self._snap
         ball = snap[0, [0, 1, 3, 4]].copy()
         rob = snap[1 : 1 + self.n_robots].copy()
@@ -339,9 +349,10 @@ class World:
             robots[team] = rob[o : o + k]
             wheels[team] = self._wheel[o : o + k].copy()
             cmds[team] = self._cmd[o : o + k].copy()
-        return WorldState(
+        self._state = WorldState(
             t=self.t, frame=self.frame, ball=ball, robots=robots, wheels=wheels, commands=cmds
         )
+        return self._state
 
     def copy(self) -> World:
         """An independent world that continues bit-identically to this one.

@@ -1,0 +1,114 @@
+"""``mirosot match``: a headless match with a progress bar and a summary table."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from collections import Counter
+
+from mirosot_sim.cli.progress import Progress
+from mirosot_sim.cli.table import format_table
+from mirosot_sim.match import Match, MatchResult
+from mirosot_sim.state import TEAMS
+from planners import list_planners
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "match",
+        help="play a headless match and print the score, events and team statistics",
+        description="Two teams under the referee; every robot replans with its planner every "
+        "control frame (60 Hz). Planners: " + ", ".join(list_planners()) + " (one per team, "
+        "or a comma list with one per robot).",
+    )
+    p.add_argument("--league", default="middle", help="league name or TOML path (default middle)")
+    p.add_argument("--blue", default="bezier_like", help="blue's planner (default bezier_like)")
+    p.add_argument("--yellow", default="bezier", help="yellow's planner (default bezier)")
+    p.add_argument(
+        "--seconds",
+        type=float,
+        default=None,
+        help="match seconds to play (default: to full time, 2 x 5 min)",
+    )
+    p.add_argument("--seed", type=int, default=0, help="random seed (vision noise), default 0")
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help="print only the result, as JSON, to stdout (progress goes to stderr)",
+    )
+    p.set_defaults(run=run)
+
+
+def clock(seconds: float) -> str:
+    m, s = divmod(int(seconds), 60)
+    return f"{m}:{s:02d}"
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.seconds is not None and not (math.isfinite(args.seconds) and args.seconds >= 0):
+        raise ValueError(f"--seconds must be a finite number >= 0, got {args.seconds}")
+    if args.seed < 0:
+        raise ValueError(f"--seed must be >= 0, got {args.seed}")
+    match = Match.from_config(args.league, blue=args.blue, yellow=args.yellow, seed=args.seed)
+    rules = match.world.league.rules
+    total = rules.half_seconds * rules.halves if args.seconds is None else args.seconds
+    total = min(total, rules.half_seconds * rules.halves)
+    with Progress(total, "match") as bar:
+
+        def show(sim: float, wall: float) -> None:
+            score = match.referee.score
+            bar.update(
+                sim,
+                f"{clock(sim)}  blue {score['blue']}-{score['yellow']} yellow  "
+                f"{sim / max(wall, 1e-9):5.1f}x real time",
+            )
+
+        result = match.run(seconds=args.seconds, progress=show)
+    if args.json:
+        print(json.dumps(result.to_dict(), indent=2))
+    else:
+        print(summary(result))
+    return 0
+
+
+def summary(result: MatchResult) -> str:
+    """The score line, a per-team table and the referee's calls."""
+    s = result.score
+    head = (
+        f"{result.league} league  blue ({result.planners['blue']}) {s['blue']} - "
+        f"{s['yellow']} yellow ({result.planners['yellow']})  "
+        f"{clock(result.sim_seconds)} played in {result.wall_seconds:.1f} s "
+        f"({result.real_time_factor:.1f}x real time), seed {result.seed}"
+    )
+    rows = []
+    for t in TEAMS:
+        st = result.stats[t]
+        rows.append(
+            [
+                t,
+                result.planners[t],
+                st["goals"],
+                st["shots"],
+                f"{100 * st['possession']:.0f}%",
+                st["distance_m"],
+                st["collisions"],
+                st["planner_us_per_replan"],
+            ]
+        )
+    table = format_table(
+        [
+            "team",
+            "planner",
+            "goals",
+            "shots",
+            "possession",
+            "distance m",
+            "collisions",
+            "plan µs/replan",
+        ],
+        rows,
+    )
+    kinds = Counter(e["kind"] for e in result.events)
+    calls = "referee: " + (", ".join(f"{k} {n}" for k, n in sorted(kinds.items())) or "no calls")
+    return "\n".join([head, table, calls])

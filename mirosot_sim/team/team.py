@@ -1,0 +1,230 @@
+"""A team: roles → targets → each robot's planner (every frame) → wheel set-points."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from mirosot_sim.physics.drive import RobotSpec
+from mirosot_sim.pitch import Pitch
+from mirosot_sim.team.roles import Role, RoleKeeper, time_to_ball
+from mirosot_sim.team.tactics import Tactics
+from planners import WheelSpeedController, get_planner, list_planners
+
+
+@dataclass
+class PlannerClock:
+    """Wall time spent planning, for the match statistics."""
+
+    seconds: float = 0.0
+    replans: int = 0
+
+    @property
+    def per_replan_us(self) -> float:
+        return 1e6 * self.seconds / self.replans if self.replans else 0.0
+
+
+@dataclass
+class TeamPlan:
+    """What a team decided this frame (for replays and statistics)."""
+
+    roles: list[Role]
+    goals: np.ndarray  # (n, 3) target poses
+    batches: list = field(default_factory=list)  # (paths, robot indices or None for all)
+    starts: np.ndarray | None = None  # (n, 4) [x, y, θ, forward speed] as planned from
+    arrive: np.ndarray | None = None  # (n,) arrival speeds, m/s
+
+    @property
+    def paths(self) -> list[np.ndarray]:
+        """Each robot's planned path, (m, 2) points (m differs between planners)."""
+        out: list[np.ndarray] = [np.zeros((0, 2))] * len(self.roles)
+        for batch, idx in self.batches:
+            rows = range(len(batch)) if idx is None else idx
+            for j, i in enumerate(rows):
+                out[i] = batch.points[j] if hasattr(batch, "points") else batch[j].points
+        return out
+
+
+def planner_names(spec: str | Sequence[str], n: int, team: str) -> list[str]:
+    """One planner name per robot from a name, a comma list or a sequence."""
+    names = [s.strip() for s in spec.split(",")] if isinstance(spec, str) else list(spec)
+    if len(names) == 1:
+        names = names * n
+    if len(names) != n:
+        raise ValueError(f"team {team}: {len(names)} planner names for {n} robots")
+    valid = list_planners()
+    for name in names:
+        if name not in valid:
+            raise ValueError(f"team {team}: unknown planner {name!r}; valid names: {valid}")
+    return names
+
+
+class Team:
+    """Plays one side: every robot replans with its own planner every control frame."""
+
+    def __init__(
+        self,
+        name: str,
+        n: int,
+        pitch: Pitch,
+        robot: RobotSpec,
+        ball_radius: float,
+        ball_rolling_resistance: float,
+        planners: str | Sequence[str] = "bezier_like",
+        planner_params: dict[str, dict] | None = None,
+        controller_params: dict | None = None,
+    ):
+        self.name, self.n = name, n
+        self.planner_names = planner_names(planners, n, name)
+        params = planner_params or {}
+        self._groups: dict[str, tuple[object, np.ndarray]] = {}
+        for pname in dict.fromkeys(self.planner_names):
+            idx = np.array([i for i, nm in enumerate(self.planner_names) if nm == pname])
+            self._groups[pname] = (get_planner(pname, **params.get(pname, {})), idx)
+        ctrl = dict(controller_params or {})
+        ctrl.update(
+            wheel_radius=robot.wheel_radius,
+            axle_length=robot.axle_length,
+            max_wheel_speed=robot.max_wheel_speed,
+            max_accel=robot.max_accel,
+        )
+        self.controller = WheelSpeedController(**ctrl)
+        self.roles = RoleKeeper(n)
+        self.tactics = Tactics(
+            pitch, robot.radius, ball_radius, ball_rolling_resistance, robot.max_speed
+        )
+        self.robot = robot
+        self.turn_rate = 2 * robot.max_speed / robot.axle_length
+        self.clock = PlannerClock()
+        self.last: TeamPlan | None = None
+        self._other_rows: dict[int, np.ndarray] = {}
+
+    def _others(self, total: int) -> np.ndarray:
+        """(n, total - 1) indices of every robot but robot i, for each own robot i."""
+        rows = self._other_rows.get(total)
+        if rows is None:
+            keep = ~np.eye(self.n, total, dtype=bool)
+            rows = np.broadcast_to(np.arange(total), (self.n, total))[keep].reshape(self.n, -1)
+            self._other_rows[total] = rows
+        return rows
+
+    def plan(self, own: np.ndarray, others: np.ndarray, ball: np.ndarray, side: int) -> TeamPlan:
+        """Roles, targets and every robot's path from the observed (n, 6) own robots,
+        (m, 6) other robots and the ball [x, y, vx, vy]."""
+        n = self.n
+        xy, theta = own[:, :2], own[:, 2]
+        cost = time_to_ball(xy, theta, ball, -side, self.robot.max_speed, self.turn_rate)
+        depth = self.tactics.pitch.half_length - side * xy[:, 0]
+        roles = self.roles.assign(cost, depth)
+        goals, arrive = self.tactics.targets(roles, own, ball, side)
+        starts = own[:, :4].copy()  # [x, y, θ, forward speed]
+        starts[:, 3] = own[:, 3] * np.cos(theta) + own[:, 4] * np.sin(theta)
+        everyone = np.concatenate([xy, others[:, :2]])
+        obstacles = everyone[self._others(len(everyone))]  # (n, N-1, 2): all but oneself
+        batches = []
+        for planner, idx in self._groups.values():
+            whole = len(idx) == n  # one planner for the whole team: no gathers
+            t0 = time.perf_counter()
+            if whole:
+                batch = planner.plan_batch(starts, goals, obstacles)
+            else:
+                batch = planner.plan_batch(starts[idx], goals[idx], obstacles[idx])
+            self.clock.seconds += time.perf_counter() - t0
+            self.clock.replans += len(idx)
+            batches.append((batch, None if whole else idx))
+        plan = TeamPlan(roles=roles, goals=goals, batches=batches, starts=starts, arrive=arrive)
+        self.last = plan
+        return plan
+
+    def act(
+        self, own: np.ndarray, others: np.ndarray, ball: np.ndarray, side: int, dt: float
+    ) -> np.ndarray:
+        """(n, 2) wheel set-points [left, right] rad/s: :meth:`plan`, then the controller."""
+        if self.n == 0:
+            return np.zeros((0, 2))
+        return drive(self.controller, [self.plan(own, others, ball, side)], dt)[0]
+
+
+def drive(controller: WheelSpeedController, plans: Sequence[TeamPlan], dt: float) -> list:
+    """Wheel set-points [left, right] (n, 2) for each plan, from one controller call.
+
+    Every team's paths go through the controller together: at these sizes its cost is
+    per call, not per robot.
+    """
+    parts, sizes = [], []
+    for plan in plans:
+        sizes.append(len(plan.roles))
+        for batch, idx in plan.batches:
+            parts.append(
+                (
+                    batch,
+                    plan.starts if idx is None else plan.starts[idx],
+                    plan.arrive if idx is None else plan.arrive[idx],
+                )
+            )
+    if not parts:
+        return [np.zeros((n, 2)) for n in sizes]
+    paths = _Stacked([p[0] for p in parts])
+    starts = np.concatenate([p[1] for p in parts])
+    arrive = np.concatenate([p[2] for p in parts])
+    rl = controller.command_batch(paths, starts[:, :3], starts[:, 3], arrive, dt)
+    wheels = rl[:, ::-1]  # [ω_R, ω_L] -> [left, right]
+    out, row = [], 0
+    for plan, n in zip(plans, sizes, strict=True):
+        mine = np.zeros((n, 2))
+        for batch, idx in plan.batches:
+            k = len(batch)
+            if idx is None:
+                mine[:] = wheels[row : row + k]
+            else:
+                mine[idx] = wheels[row : row + k]
+            row += k
+        out.append(mine)
+    return out
+
+
+class _Stacked:
+    """Several path batches as one, padded to the longest by repeating each path's end."""
+
+    def __init__(self, batches: Sequence) -> None:
+        if len(batches) == 1 and hasattr(batches[0], "points"):
+            b = batches[0]
+            self.points, self.s, self.curvature = b.points, b.s, b.curvature
+            self.heading, self.goal = b.heading, b.goal
+            return
+        stacked = [_arrays(b) for b in batches]
+        m = max(a[0].shape[1] for a in stacked)
+        cols = []
+        for field_ in range(4):
+            rows = []
+            for a in stacked:
+                x = a[field_]
+                if x.shape[1] < m:
+                    pad = [(0, 0), (0, m - x.shape[1])] + [(0, 0)] * (x.ndim - 2)
+                    x = np.pad(x, pad, mode="edge")
+                rows.append(x)
+            cols.append(np.concatenate(rows))
+        self.points, self.s, self.curvature, self.heading = cols
+        self.goal = np.concatenate([a[4] for a in stacked])
+
+
+def _arrays(batch) -> tuple[np.ndarray, ...]:
+    """(points, s, curvature, heading, goal) of a PathBatch or a list of Paths."""
+    if hasattr(batch, "points"):
+        return batch.points, batch.s, batch.curvature, batch.heading, batch.goal
+    paths = list(batch)
+    m = max(p.points.shape[0] for p in paths)
+
+    def pad(x: np.ndarray) -> np.ndarray:
+        return np.pad(x, [(0, m - len(x))] + [(0, 0)] * (x.ndim - 1), mode="edge")
+
+    return (
+        np.stack([pad(p.points) for p in paths]),
+        np.stack([pad(p.s) for p in paths]),
+        np.stack([pad(p.curvature) for p in paths]),
+        np.stack([pad(p.heading) for p in paths]),
+        np.stack([np.asarray(p.goal, dtype=float) for p in paths]),
+    )

@@ -1,0 +1,115 @@
+"""Roles and targets: facts about where each role is sent."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from mirosot_sim import World
+from mirosot_sim.team import Role, RoleKeeper, Tactics, layout
+from mirosot_sim.team.tactics import wall_normal
+
+
+@pytest.fixture(scope="module")
+def world():
+    return World.from_config("middle")
+
+
+@pytest.fixture
+def tactics(world):
+    lg = world.league
+    return Tactics(
+        world.pitch,
+        world.robot.radius,
+        world.ball_radius,
+        lg.ball.rolling_resistance,
+        world.robot.max_speed,
+    )
+
+
+def test_layouts():
+    assert layout(5) == [
+        Role.GOALKEEPER,
+        Role.STRIKER,
+        Role.DEFENDER,
+        Role.SUPPORTER,
+        Role.DEFENDER,
+    ]
+    assert layout(3) == [Role.GOALKEEPER, Role.STRIKER, Role.DEFENDER]
+    assert layout(1) == [Role.STRIKER] and layout(0) == []
+
+
+def test_the_striker_role_changes_hands_only_for_a_clear_gain():
+    keeper = RoleKeeper(5, striker_margin_s=0.3)
+    depth = np.array([0.0, 1.0, 0.5, 1.2, 0.4])
+    roles = keeper.assign(np.array([9.0, 1.0, 2.0, 1.1, 3.0]), depth)
+    assert roles.index(Role.STRIKER) == 1
+    for wobble in np.linspace(-0.25, 0.25, 11):  # robot 3 a little faster or slower
+        roles = keeper.assign(np.array([9.0, 1.0, 2.0, 1.0 + wobble, 3.0]), depth)
+        assert roles.index(Role.STRIKER) == 1
+    roles = keeper.assign(np.array([9.0, 1.0, 2.0, 0.6, 3.0]), depth)
+    assert roles.index(Role.STRIKER) == 3
+    assert roles[0] == Role.GOALKEEPER
+    assert sorted(roles) == sorted(layout(5))
+    # the two deepest other field players defend
+    assert {i for i, r in enumerate(roles) if r == Role.DEFENDER} == {2, 4}
+
+
+@pytest.mark.parametrize("side", [-1, 1])
+def test_targets_stay_on_the_pitch_and_out_of_the_own_goal_area(world, tactics, side):
+    p, rng = world.pitch, np.random.default_rng(side + 2)
+    roles = layout(5)
+    for _ in range(300):
+        robots = np.zeros((5, 6))
+        robots[:, :2] = rng.uniform([-1.0, -0.8], [1.0, 0.8], (5, 2))
+        while True:
+            ball = np.r_[rng.uniform([-1.08, -0.88], [1.08, 0.88]), rng.normal(0, 1, 2)]
+            if p.is_inside_playable(ball[:2], world.ball_radius):
+                break
+        goals, arrive = tactics.targets(roles, robots, ball, side)
+        assert np.isfinite(goals).all()
+        assert p.is_inside_playable(goals[:, :2], world.robot.size / 2).all()
+        field = goals[1:, :2]
+        assert not p.in_goal_area(field, side).any()
+        keeper_x = goals[0, 0]
+        if keeper_x * side > p.half_length - p.penalty_area_depth - 0.01:
+            assert abs(goals[0, 1]) <= p.goal_half_width or arrive[0] > 0
+        assert arrive[1] > 0  # the striker drives through the ball
+
+
+def test_the_striker_aims_at_the_goal_mouth_in_open_play(world, tactics):
+    p = world.pitch
+    robots = np.zeros((5, 6))
+    robots[1, :2] = (-0.5, 0.2)
+    for bx, by in [(0.0, 0.0), (0.3, 0.5), (-0.2, -0.6), (0.7, 0.1)]:
+        goals, _ = tactics.targets(layout(5), robots, np.array([bx, by, 0, 0.0]), -1)
+        th = goals[1, 2]
+        # the line from the ball along the hitting angle crosses the mouth at +x
+        y_at = by + math.tan(th) * (p.half_length - bx)
+        assert math.cos(th) > 0 and abs(y_at) < p.goal_half_width
+
+
+def test_a_ball_on_a_wall_is_struck_along_it(world, tactics):
+    robots = np.zeros((5, 6))
+    robots[1, :2] = (-0.5, 0.5)
+    ball = np.array([0.0, world.pitch.half_width - world.ball_radius - 0.005, 0, 0])
+    goals, _ = tactics.targets(layout(5), robots, ball, -1)
+    th = goals[1, 2]
+    assert math.cos(th) > 0.8  # along the wall, towards the attacked goal
+    assert math.sin(th) < 0  # and easing off it
+    d, nx, ny = wall_normal(*ball[:2], world.pitch)
+    assert d < 0.03 and (nx, ny) == (0.0, -1.0)
+
+
+def test_the_keeper_guards_the_line_where_the_ball_will_cross(world, tactics):
+    p = world.pitch
+    robots = np.zeros((5, 6))
+    ball = np.array([0.0, 0.0, -2.0, 0.3])  # heading for the -x goal
+    goals, arrive = tactics.targets(layout(5), robots, ball, -1)
+    line = -tactics.keeper_line
+    expect = 0.0 + 0.3 * (line - 0.0) / -2.0
+    assert goals[0, 0] == pytest.approx(line)
+    assert goals[0, 1] == pytest.approx(max(min(expect, p.goal_half_width), -p.goal_half_width))
+    assert arrive[0] == 0.0
