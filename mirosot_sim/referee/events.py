@@ -37,6 +37,8 @@ class Event:
     detail: str = ""
 
     def __post_init__(self) -> None:
+        for key in ("t", "x", "y"):  # plain floats, whatever numpy scalar came in
+            object.__setattr__(self, key, float(getattr(self, key)))
         if self.kind not in KINDS:
             raise ValueError(f"unknown event kind {self.kind!r}; kinds are {', '.join(KINDS)}")
         if self.team not in (None, "blue", "yellow"):
