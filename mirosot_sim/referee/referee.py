@@ -20,6 +20,7 @@ CM = 0.01
 _EPS = 1e-9  # s: clock comparisons (world time is frame * dt)
 _GAP = 0.005  # m: clearance added to every placement
 _GATE = 0.5  # s: a robot still this long (or half the stuck time) is checked for contact
+_STUCK_HZ = 10.0  # stuck robots are judged at about this rate (every 6th frame at 60 Hz)
 
 
 def _other(team: str) -> str:
@@ -54,6 +55,7 @@ class Referee:
         self._stuck_s = rules.stuck_seconds
         self._stuck_r2 = (rules.stuck_radius_cm * CM) ** 2
         self._gate = min(_GATE, rules.stuck_seconds / 2)
+        self._stuck_every = max(1, round(world.league.physics.control_hz / _STUCK_HZ))
         self._fb_d = rules.free_ball_robot_distance_cm * CM
         # geometry for the per-frame checks
         self._goal_x = pitch.half_length + self._ball_r
@@ -127,9 +129,7 @@ class Referee:
         log; touches the world only to place the ball and the robots for the kick-off."""
         self._reset_match()
         self._started = True
-        t = self.world.t
-        out = self._kickoff("blue", t)
-        return out
+        return self._kickoff(self._first_kicker, self.world.t)
 
     def update(self, state: WorldState | None = None) -> list[Event]:
         """Judge the frame just stepped; returns this frame's events (usually none).
@@ -153,8 +153,9 @@ class Referee:
         if n:
             rob = np.concatenate((s.robots["blue"], s.robots["yellow"]))
             xy = rob[:, :2]
-            # Law 8: more than one defender in its own goal area for too long
-            deep = xy[:, 0] * self._own >= self._area_x  # cheap first: depth only
+            # Law 8: more than one defender in its own goal area for too long (as
+            # laws.in_own_goal_area, inlined: the depth first, it is usually enough)
+            deep = xy[:, 0] * self._own >= self._area_x
             inside = None
             if np.count_nonzero(deep) > 1:
                 inside = deep & (np.abs(xy[:, 1]) <= self._area_hw)
@@ -171,8 +172,9 @@ class Referee:
             self._stale_t = t
         elif t - self._stale_t >= self._stale_s - _EPS:
             return self._stalemate(t, bx, by)
-        if n:
-            # stuck robots: commanded, not moving, touching a robot or a wall
+        if n and s.frame % self._stuck_every == 0:
+            # stuck robots (a law over seconds, sampled at ~10 Hz): commanded, not moving,
+            # touching a robot or a wall
             d = xy - self._anchor
             moved = np.einsum("ij,ij->i", d, d) > self._stuck_r2
             cmd = np.concatenate((s.commands["blue"], s.commands["yellow"]))
@@ -207,9 +209,9 @@ class Referee:
         self._score[scorer] += 1
         sc = self._score
         ev = Event(t, "goal", scorer, bx, by, f"blue {sc['blue']} - {sc['yellow']} yellow")
-        if t >= self._half_end:  # the ball went in as the half ended: it counts, then the whistle
-            return [self._emit([ev])[0], *self._end_of_half(t, bx, by)]
         self._emit([ev])
+        if t >= self._half_end:  # the ball went in as the half ended: it counts, then the whistle
+            return [ev, *self._end_of_half(t, bx, by)]
         return [ev, *self._kickoff(conceded, t)]
 
     def _end_of_half(self, t: float, bx: float, by: float) -> list[Event]:

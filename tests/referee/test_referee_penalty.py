@@ -7,6 +7,8 @@ import math
 import numpy as np
 from referee_helpers import assert_clear, park_all, run
 
+from mirosot_sim.referee import laws
+
 
 def crowd(world, team: str, side: int, n: int = 2) -> None:
     """Put robots 0..n-1 of ``team`` in the goal area of the goal on ``side``."""
@@ -94,3 +96,16 @@ def test_crowding_after_half_time_is_judged_at_the_swapped_goal(match):
     events = run(world, ref, 1.0)
     assert [(e.kind, e.team) for e in events] == [("penalty_kick", "yellow")]
     assert_penalty_placement(world, ref, "yellow", "blue", 1)
+
+
+def test_a_robot_inside_the_goal_itself_counts_as_in_the_goal_area(match):
+    world, ref = match(crowding_seconds=0.5)
+    park_all(world)
+    p = world.pitch
+    world.place_robot("yellow", 0, p.half_length + p.goal_depth / 2, 0.0, math.pi)  # in goal
+    world.place_robot("yellow", 1, p.half_length - 0.05, 0.15, math.pi)
+    xy = world.state().robots["yellow"][:2, :2]
+    assert laws.in_own_goal_area(p, xy, np.array([1, 1])).all()
+    events = run(world, ref, 1.0)
+    assert [(e.kind, e.team) for e in events] == [("penalty_kick", "blue")]
+    assert_penalty_placement(world, ref, "blue", "yellow", 1)

@@ -135,3 +135,31 @@ def test_restarts_reset_the_stalemate_clock(match):
     gap = second.t - first.t
     assert 1.0 <= gap <= 1.0 + 2 * world.control_dt + 1e-9
     assert (first.x, first.y) == (second.x, second.y)
+
+
+def test_a_ball_stalled_on_the_goal_line_is_a_goal_kick(match):
+    world, ref = match(stalemate_seconds=1.0)
+    park_all(world)
+    hl = world.pitch.half_length
+    world.place_ball(-hl - world.ball_radius * 0.5, 0.05)  # over the line, not wholly
+    (e,) = wait_for_call(world, ref, 2.0)
+    assert (e.kind, e.team) == ("goal_kick", "blue")
+    assert ref.score == {"blue": 0, "yellow": 0}
+
+
+def test_restarts_with_a_team_of_none_and_a_team_of_one(league):
+    from mirosot_sim import World
+    from mirosot_sim.referee import Referee
+
+    world = World.from_config(league(), blue=1, yellow=0)
+    ref = Referee(world)
+    ref.start()
+    world.place_ball(0.3, 0.3)
+    (e,) = wait_for_call(world, ref, world.league.rules.stalemate_seconds + 1.0)
+    assert e.kind == "free_ball"
+    d = world.league.rules.free_ball_robot_distance_cm * CM
+    np.testing.assert_allclose(world.state().robots["blue"][0, :2], [e.x - d, e.y])
+    ref._penalty("blue", 1, world.t, 2)
+    ref._goal_kick(1, world.t, -0.1)
+    ref._kickoff("yellow", world.t)
+    assert_clear(world)
