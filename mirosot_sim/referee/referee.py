@@ -1,7 +1,17 @@
 """The referee: judges the laws a simulation can judge, frame by frame, and restarts play.
 
 It reads ``world.state()`` (or a state the caller already holds) and acts on the world only
-through ``world.place_ball`` and ``world.place_robot``.
+through ``world.place_ball`` and ``world.place_robot`` (which also stop the placed robots'
+motors). Per frame, in this order, at most one call:
+
+- goal (Law 10): the whole ball past a goal line inside the mouth; a kick-off follows;
+- end of a half (Law 5) at ``half_seconds * half``: ends swap, the other team kicks off;
+- penalty kick (Law 8): more than one robot of a team with its centre in its own goal area
+  (or in the goal behind it) for ``crowding_seconds``;
+- free ball (Law 13) or goal kick: the ball within ``stalemate_radius_cm`` of one point for
+  ``stalemate_seconds``, outside or inside a goal area;
+- separation: a robot with its wheels commanded that moved less than ``stuck_radius_cm``
+  for ``stuck_seconds`` while touching a robot or a wall (judged at about 10 Hz).
 """
 
 from __future__ import annotations
