@@ -119,8 +119,11 @@ class Match:
         wheels = drive(self.controller, plans, world.control_dt)
         world.set_all_wheel_speeds(np.concatenate(wheels))
         world.step(1)
-        self.stats.update(before, world.state(), ref.sides)
-        events = ref.update()
+        after = world.state()
+        self.stats.update(before, after, ref.sides)
+        events = ref.update(after)
+        if events:
+            world.set_score(ref.score)
         self.wall_seconds += time.perf_counter() - t0
         return events
 

@@ -88,3 +88,24 @@ def motor_step(wheel: np.ndarray, command: np.ndarray, gain: float, limit: float
     step *= gain
     np.clip(step, -limit, limit, out=step)
     wheel += step
+
+
+def motor_frame(
+    wheel: np.ndarray, command: np.ndarray, gain: float, limit: float, steps: int
+) -> np.ndarray:
+    """Wheel speeds after each of ``steps`` motor steps, (steps, N, 2): :func:`motor_step`
+    repeated, in closed form.
+
+    With e the error to the command: while gain·|e| > limit the torque limit takes limit
+    off |e| per step; after that |e| shrinks by the factor (1 - gain) per step. The set-point
+    is fixed within a control frame, so the whole frame is one vectorised evaluation.
+    """
+    err = command - wheel
+    size = np.abs(err)
+    knee = limit / gain  # below this error the loop is linear
+    saturated = np.maximum(np.ceil((size - knee) / limit), 0.0)  # steps at the torque limit
+    j = np.arange(1.0, steps + 1.0).reshape(steps, 1, 1)
+    ramp = size - j * limit
+    decay = (size - saturated * limit) * (1.0 - gain) ** np.maximum(j - saturated, 0.0)
+    left = np.where(j <= saturated, ramp, decay)
+    return command - np.copysign(left, err)

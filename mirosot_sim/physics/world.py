@@ -15,7 +15,7 @@ import pymunk.batch as pb
 from mirosot_sim.config import GRAVITY, LeagueConfig, load_league
 from mirosot_sim.formation import formation_poses
 from mirosot_sim.physics.batch import BodyIO
-from mirosot_sim.physics.drive import RobotSpec, motor_gain
+from mirosot_sim.physics.drive import RobotSpec, motor_frame, motor_gain
 from mirosot_sim.pitch import Pitch
 from mirosot_sim.state import TEAMS, WorldState, wrap_angle
 
@@ -140,6 +140,7 @@ class World:
         self._wheel = np.zeros((n, 2))  # actual wheel speeds [left, right], rad/s
         self._cmd = np.zeros((n, 2))  # set-points, rad/s
         self.t, self.frame = 0.0, 0
+        self.score = {t: 0 for t in TEAMS}
         self._bind_buffers()
 
     def _bind_buffers(self) -> None:
@@ -157,8 +158,6 @@ class World:
         self._snap = self._io.view.reshape(nb, 6)  # [x, y, a, vx, vy, ω]; reads refill it
         self._floor_vel = self._vel[1 + n : 1 + 3 * n].reshape(n, 2, 2)  # [robot, wheel, xy]
         self._cs = np.zeros((n, 2))
-        self._rim = np.zeros((n, 2))
-        self._step_tmp = np.zeros((n, 2))
         self._gain, self._limit = motor_gain(self.robot, self.dt)
 
     def _refresh(self) -> None:
@@ -175,6 +174,7 @@ class World:
         """
         self.np_random = np.random.default_rng(seed)
         self.t, self.frame = 0.0, 0
+        self.score = {t: 0 for t in TEAMS}
         f = self.league.formations
         for team, side, slots in (("blue", -1, f.kickoff_attack), ("yellow", 1, f.kickoff_defend)):
             poses = formation_poses(self.pitch, slots, self.team_sizes[team], side)
@@ -294,13 +294,14 @@ class World:
         self.t = self.frame * self.control_dt
 
     def _substeps(self, k: int) -> None:
-        n, dt, r, io = self.n_robots, self.dt, self.robot.wheel_radius, self._io
+        n, dt, io = self.n_robots, self.dt, self._io
         space_step, read, write = self.space.step, io.read, io.write
-        vel, wheel, cmd, tmp = self._vel, self._wheel, self._cmd, self._step_tmp
-        gain, limit, neg_limit = self._gain, self._limit, -self._limit
+        vel, fvel = self._vel, self._floor_vel
+        # the motors over the whole frame at once: the set-points hold for the frame
+        wheels = motor_frame(self._wheel, self._cmd, self._gain, self._limit, k)
+        rims = (wheels * self.robot.wheel_radius)[:, :, :, None]  # (k, n, 2, 1) m/s
         cos_out, sin_out = self._cs[:, 0], self._cs[:, 1]
-        rim3, cs3, fvel = self._rim[:, :, None], self._cs[:, None, :], self._floor_vel
-        rim = self._rim
+        cs3 = self._cs[:, None, :]
         snap = self._snap  # refilled in place by every read
         theta, omega, moving, out = (
             snap[1 : 1 + n, 2],
@@ -309,26 +310,25 @@ class World:
             vel[: 1 + n],
         )
         heading = np.zeros(n)
-        sub, mul, add, mini, maxi = np.subtract, np.multiply, np.add, np.minimum, np.maximum
-        for _ in range(k):
-            # motor: exact first-order response, rate-limited by the torque (motor_step inlined)
-            sub(cmd, wheel, out=tmp)
-            mul(tmp, gain, out=tmp)
-            mini(tmp, limit, out=tmp)
-            maxi(tmp, neg_limit, out=tmp)
-            add(wheel, tmp, out=wheel)
+        mul, add = np.multiply, np.add
+        for j in range(k):
             # the heading at the end of the substep: the solved velocity then lies along the
             # heading the body ends the step with, so eq. 12 holds exactly in a steady turn
             mul(omega, dt, out=heading)
             add(heading, theta, out=heading)
             np.cos(heading, out=cos_out)
             np.sin(heading, out=sin_out)
-            mul(wheel, r, out=rim)
-            mul(rim3, cs3, out=fvel)
+            mul(rims[j], cs3, out=fvel)
             out[...] = moving  # the batch write covers every body: keep theirs
             write()
             space_step(dt)
             read()
+        self._wheel[...] = wheels[-1]
+
+    def set_score(self, score: dict[str, int]) -> None:
+        """Record the score (kept by the referee) so that snapshots carry it."""
+        self.score = {t: int(score[t]) for t in TEAMS}
+        self._state = None
 
     # --- reading -----------------------------------------------------------------------
 
@@ -350,7 +350,13 @@ class World:
             wheels[team] = self._wheel[o : o + k].copy()
             cmds[team] = self._cmd[o : o + k].copy()
         self._state = WorldState(
-            t=self.t, frame=self.frame, ball=ball, robots=robots, wheels=wheels, commands=cmds
+            t=self.t,
+            frame=self.frame,
+            ball=ball,
+            robots=robots,
+            wheels=wheels,
+            commands=cmds,
+            score=dict(self.score),
         )
         return self._state
 

@@ -163,7 +163,7 @@ def test_a_stopped_robot_holds_still_and_the_league_numbers_are_the_configs():
 
 
 def test_wheel_speeds_follow_the_documented_motor_model(solo):
-    """The world's inlined motor loop is motor_step, substep for substep."""
+    """The world's motors follow motor_step, substep for substep."""
     from mirosot_sim.physics.drive import motor_gain, motor_step
 
     solo.place_robot("blue", 0, 0.0, 0.0, 0.0)
@@ -175,7 +175,8 @@ def test_wheel_speeds_follow_the_documented_motor_model(solo):
             solo.step(1)
             for _ in range(solo.substeps):
                 motor_step(wheel, np.array([[left, right]]), gain, limit)
-            assert np.array_equal(solo.state().wheels["blue"], wheel)
+            # the world evaluates the same recursion in closed form
+            np.testing.assert_allclose(solo.state().wheels["blue"], wheel, rtol=1e-12, atol=1e-9)
     # the torque limit: from -80 to +80 rad/s takes at least 160 / max_wheel_accel seconds
     solo.set_wheel_speeds("blue", 0, -80.0, -80.0)
     solo.step(60)
