@@ -3,9 +3,8 @@ the ball soonest (with hysteresis), the rest defend or support by position."""
 
 from __future__ import annotations
 
+import math
 from enum import IntEnum
-
-import numpy as np
 
 
 class Role(IntEnum):
@@ -27,24 +26,26 @@ def layout(n: int) -> list[Role]:
 
 
 def time_to_ball(
-    xy: np.ndarray,
-    theta: np.ndarray,
-    ball: np.ndarray,
+    robots: list[list[float]],
+    ball: tuple[float, ...],
     attack: float,
     top_speed: float,
     turn_rate: float,
-) -> np.ndarray:
-    """Rough seconds for each robot (n, 2) to reach the ball from behind it.
+) -> list[float]:
+    """Rough seconds for each robot ([x, y, θ, …] rows) to reach the ball from behind it.
 
     Distance at top speed, plus the turn towards the ball (either face, the robot is
-    symmetric), plus a detour when the robot stands on the wrong side of the ball.
+    symmetric), plus a detour when the robot stands on the wrong side of the ball. Plain
+    floats: a team has a handful of robots.
     """
-    dx, dy = ball[0] - xy[:, 0], ball[1] - xy[:, 1]
-    dist = np.hypot(dx, dy)
-    bearing = np.arctan2(dy, dx) - theta
-    turn = np.abs(np.arcsin(np.abs(np.sin(bearing)))) / turn_rate
-    wrong_side = np.maximum(0.0, (xy[:, 0] - ball[0]) * attack)  # m beyond the ball
-    return (dist + 1.5 * wrong_side) / top_speed + turn
+    bx, by = ball[0], ball[1]
+    out = []
+    for x, y, th, *_ in robots:
+        dx, dy = bx - x, by - y
+        turn = abs(math.asin(abs(math.sin(math.atan2(dy, dx) - th)))) / turn_rate
+        wrong_side = max(0.0, (x - bx) * attack)  # m beyond the ball
+        out.append((math.hypot(dx, dy) + 1.5 * wrong_side) / top_speed + turn)
+    return out
 
 
 class RoleKeeper:
@@ -57,7 +58,7 @@ class RoleKeeper:
         self.swap_margin_m = swap_margin_m
         self.striker: int | None = 1 if n >= 2 else (0 if n == 1 else None)
 
-    def assign(self, cost_s: np.ndarray, depth: np.ndarray) -> list[Role]:
+    def assign(self, cost_s, depth) -> list[Role]:
         """Roles for this frame.
 
         ``cost_s`` (n,) seconds to the ball; ``depth`` (n,) metres from the own goal line
@@ -66,23 +67,22 @@ class RoleKeeper:
         n = self.n
         if n <= 1:
             return list(self.roles)
-        field = np.arange(1, n)
-        best = int(field[np.argmin(cost_s[field])])
+        cost = [float(c) for c in cost_s]
+        best = min(range(1, n), key=cost.__getitem__)
         cur = self.striker
-        if cur is None or cost_s[best] < cost_s[cur] - self.striker_margin_s:
+        if cur is None or cost[best] < cost[cur] - self.striker_margin_s:
             self.striker = cur = best
-        others = [int(i) for i in field if i != cur]
-        wanted = layout(n)[2:]
-        n_def = sum(r == Role.DEFENDER for r in wanted)
+        others = [i for i in range(1, n) if i != cur]
+        n_def = (n - 1) // 2  # layout(): defenders and supporters alternate after the striker
         # keep current defenders unless someone else is clearly deeper
-        prev_def = [i for i in others if self.roles[i] == Role.DEFENDER]
+        old = self.roles
         order = sorted(
-            others, key=lambda i: depth[i] - (self.swap_margin_m if i in prev_def else 0)
+            others,
+            key=lambda i: float(depth[i]) - (self.swap_margin_m if old[i] == Role.DEFENDER else 0),
         )
-        defenders = set(order[:n_def])
         roles = [Role.GOALKEEPER] + [Role.SUPPORTER] * (n - 1)
         roles[cur] = Role.STRIKER
-        for i in defenders:
+        for i in order[:n_def]:
             roles[i] = Role.DEFENDER
         self.roles = roles
         return roles

@@ -18,8 +18,8 @@ from mirosot_sim.team.roles import Role
 SQRT_HALF = math.sqrt(0.5)
 
 
-def predict_ball(ball: np.ndarray, seconds: float, decel: float) -> tuple[float, float]:
-    """(x, y) of a freely rolling ball after ``seconds`` (walls ignored), m."""
+def predict_ball(ball, seconds: float, decel: float) -> tuple[float, float]:
+    """(x, y) of a freely rolling ball [x, y, vx, vy] after ``seconds`` (walls ignored), m."""
     x, y, vx, vy = (float(v) for v in ball[:4])
     v = math.hypot(vx, vy)
     if v < 1e-9:
@@ -77,28 +77,28 @@ class Tactics:
         self.keeper_line = pitch.half_length - 0.06  # |x| the keeper guards on
         self.wall_zone = robot_radius + 0.03  # a ball this close to a wall is "on" it
 
-    def targets(
-        self, roles: list[Role], robots: np.ndarray, ball: np.ndarray, side: int
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """(n, 3) target poses [x, y, θ] and (n,) arrival speeds for robots (n, 6)."""
-        p, n, m = self.pitch, len(roles), self.margin
+    def targets(self, roles: list[Role], robots, ball, side: int) -> tuple[np.ndarray, np.ndarray]:
+        """(n, 3) target poses [x, y, θ] and (n,) arrival speeds for robots (n, ≥2) rows
+        and the ball [x, y, vx, vy] (arrays or plain sequences)."""
+        p, m = self.pitch, self.margin
         attack = -side
-        goals = np.zeros((n, 3))
-        arrive = np.zeros(n)
-        bx, by = float(ball[0]), float(ball[1])
+        rows = robots.tolist() if hasattr(robots, "tolist") else robots
+        ball = tuple(float(v) for v in ball[:4])
+        bx, by = ball[0], ball[1]
         gx = side * p.half_length  # own goal centre (gx, 0)
         n_def = sum(r == Role.DEFENDER for r in roles)
         k_def = 0
-        rows = robots[:, :2].tolist()
+        front = p.half_length - p.goal_area_depth - m
+        goals, arrive = [], []
         for i, role in enumerate(roles):
             if role == Role.GOALKEEPER:
-                (x, y, th), speed = self._keeper(ball, side)
-                goals[i] = (x, y, th)
-                arrive[i] = speed
+                pose, speed = self._keeper(ball, side)
+                goals.append(pose)
+                arrive.append(speed)
                 continue
             speed = 0.0
             if role == Role.STRIKER:
-                rx, ry = rows[i]
+                rx, ry = rows[i][0], rows[i][1]
                 dist = math.hypot(rx - bx, ry - by)
                 x, y = predict_ball(ball, min(dist / self.top_speed, 1.0), self.decel)
                 x, y = clamp_to_pitch(x, y, p, self.ball_radius)
@@ -119,12 +119,11 @@ class Tactics:
                 th = 0.0 if attack > 0 else math.pi
             x, y = clamp_to_pitch(x, y, p, m)
             # field players stay out of their own goal area: two defenders there is a penalty
-            front = p.half_length - p.goal_area_depth - m
             if x * side > front and abs(y) < p.goal_area_half_width + m:
                 x = side * front
-            goals[i] = (x, y, th)
-            arrive[i] = speed
-        return goals, arrive
+            goals.append((x, y, th))
+            arrive.append(speed)
+        return np.array(goals).reshape(len(roles), 3), np.array(arrive)
 
     def _hit_angle(self, x: float, y: float, attack: int) -> float:
         """Direction to strike the ball: at the goal mouth, or along a wall the ball lies on
@@ -145,9 +144,9 @@ class Tactics:
             hx, hy = hx + sx, hy + sy
         return math.atan2(hy, hx)
 
-    def _keeper(self, ball: np.ndarray, side: int) -> tuple[tuple[float, float, float], float]:
+    def _keeper(self, ball: tuple, side: int) -> tuple[tuple[float, float, float], float]:
         p = self.pitch
-        bx, by, vx, vy = (float(v) for v in ball[:4])
+        bx, by, vx, vy = ball
         g = p.goal_half_width - 0.03
         line = side * self.keeper_line
         if vx * side > 0.05:  # coming our way: where it crosses the keeper's line

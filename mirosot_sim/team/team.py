@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -115,14 +116,18 @@ class Team:
         """Roles, targets and every robot's path from the observed (n, 6) own robots,
         (m, 6) other robots and the ball [x, y, vx, vy]."""
         n = self.n
-        xy, theta = own[:, :2], own[:, 2]
-        cost = time_to_ball(xy, theta, ball, -side, self.robot.max_speed, self.turn_rate)
-        depth = self.tactics.pitch.half_length - side * xy[:, 0]
+        rows = own.tolist()
+        b = tuple(ball.tolist())
+        cost = time_to_ball(rows, b, -side, self.robot.max_speed, self.turn_rate)
+        hl = self.tactics.pitch.half_length
+        depth = [hl - side * r[0] for r in rows]
         roles = self.roles.assign(cost, depth)
-        goals, arrive = self.tactics.targets(roles, own, ball, side)
-        starts = own[:, :4].copy()  # [x, y, θ, forward speed]
-        starts[:, 3] = own[:, 3] * np.cos(theta) + own[:, 4] * np.sin(theta)
-        everyone = np.concatenate([xy, others[:, :2]])
+        goals, arrive = self.tactics.targets(roles, rows, b, side)
+        # [x, y, θ, forward speed]
+        starts = np.array(
+            [(x, y, th, vx * math.cos(th) + vy * math.sin(th)) for x, y, th, vx, vy, _ in rows]
+        ).reshape(n, 4)
+        everyone = np.concatenate([own[:, :2], others[:, :2]])
         obstacles = everyone[self._others(len(everyone))]  # (n, N-1, 2): all but oneself
         batches = []
         for planner, idx in self._groups.values():
