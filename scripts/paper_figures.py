@@ -10,6 +10,7 @@ Scenario (paper §4, paper units): robot (300,100), virtual point (200,400), obs
 from __future__ import annotations
 
 import argparse
+import os
 import pathlib
 
 import numpy as np
@@ -52,6 +53,13 @@ def measure(P, lam, obstacles):
     return bz.arc_length(P, lam), 1.0 / k.max(), clear, traverse_time(P, lam)
 
 
+def save(fig, path: pathlib.Path) -> None:
+    """Write a PNG atomically: a reader never sees half a file."""
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    fig.savefig(tmp, dpi=120, format="png")
+    os.replace(tmp, path)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="out/figures", help="output directory for PNGs")
@@ -75,7 +83,7 @@ def main() -> None:
     ax.set_aspect("equal")
     ax.set_title("Fig. 2: fourth-order Bézier path")
     ax.legend(loc="lower right")
-    fig.savefig(out / "fig2_bezier_path.png", dpi=120)
+    save(fig, out / "fig2_bezier_path.png")
     plt.close(fig)
 
     # Fig. 3: control variables over the curve parameter t (units: mm, per unit t).
@@ -96,7 +104,7 @@ def main() -> None:
     for a_ in axs[1]:
         a_.set_xlabel("t")
     fig.suptitle("Fig. 3: motion control (per unit t; r = 25, L = 66 in path units)")
-    fig.savefig(out / "fig3_motion_control.png", dpi=120)
+    save(fig, out / "fig3_motion_control.png")
     plt.close(fig)
 
     # Fig. 4 / 5: classical vs Bézier-like λ = -0.8.
@@ -110,7 +118,7 @@ def main() -> None:
         ax.set_aspect("equal")
         ax.legend(loc="lower right")
         ax.set_title(f"{name}: classical vs Bézier-like")
-        fig.savefig(out / f"{name}_bezier_like.png", dpi=120)
+        save(fig, out / f"{name}_bezier_like.png")
         plt.close(fig)
 
     print(f"figures written to {out}/")

@@ -1,0 +1,48 @@
+"""The scripts run as documented (what they measure is checked elsewhere; no timing here)."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
+
+
+def run(*args: str) -> str:
+    env = dict(os.environ, MPLBACKEND="Agg", SDL_VIDEODRIVER="dummy")
+    r = subprocess.run(
+        [sys.executable, *args], capture_output=True, text=True, env=env, timeout=600
+    )
+    assert r.returncode == 0, r.stderr
+    return r.stdout
+
+
+def test_paper_figures_writes_four_pngs_and_the_table(tmp_path):
+    out = run(str(SCRIPTS / "paper_figures.py"), "--out", str(tmp_path))
+    pngs = sorted(p.name for p in tmp_path.iterdir())
+    assert pngs == [
+        "fig2_bezier_path.png",
+        "fig3_motion_control.png",
+        "fig4_bezier_like.png",
+        "fig5_bezier_like.png",
+    ]
+    for name in pngs:
+        assert (tmp_path / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    rows = [line.split() for line in out.splitlines() if line.startswith(("fig2/4", "fig5"))]
+    assert [(r[0], r[1]) for r in rows] == [
+        ("fig2/4", "+0.0"),
+        ("fig2/4", "-0.8"),
+        ("fig5", "+0.0"),
+        ("fig5", "-0.8"),
+    ]
+    chord = ((800 - 300) ** 2 + (700 - 100) ** 2) ** 0.5
+    assert all(float(r[2]) > chord for r in rows)  # a curve is longer than its chord
+
+
+def test_benchmarks_run(tmp_path):
+    out = run(str(SCRIPTS / "bench_physics.py"), "--frames", "60", "--repeat", "1")
+    assert "middle" in out and "x bare" in out
+    out = run(str(SCRIPTS / "bench_match.py"), "--league", "small", "--seconds", "2")
+    assert "x real time" in out and "bare physics" in out
