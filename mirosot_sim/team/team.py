@@ -101,7 +101,20 @@ class Team:
         self.turn_rate = 2 * robot.max_speed / robot.axle_length
         self.clock = PlannerClock()
         self.last: TeamPlan | None = None
+        self._area_posts = self._goal_area_posts(pitch) if n > 1 else None
         self._other_rows: dict[int, np.ndarray] = {}
+
+    def _goal_area_posts(self, pitch: Pitch) -> dict[int, np.ndarray]:
+        """Per side, (n, 3, 2) virtual obstacles filling the own goal area, for each robot."""
+        x = pitch.half_length - pitch.goal_area_depth / 2
+        w = pitch.goal_area_half_width / 2
+        out = {}
+        for side in (-1, 1):
+            posts = np.array([[side * x, -w], [side * x, 0.0], [side * x, w]])
+            per = np.broadcast_to(posts, (self.n, 3, 2)).copy()
+            per[0] += [side * 100.0, 0.0]  # the keeper's own area is open to it
+            out[side] = per
+        return out
 
     def _others(self, total: int) -> np.ndarray:
         """(n, total - 1) indices of every robot but robot i, for each own robot i."""
@@ -129,6 +142,11 @@ class Team:
         ).reshape(n, 4)
         everyone = np.concatenate([own[:, :2], others[:, :2]])
         obstacles = everyone[self._others(len(everyone))]  # (n, N-1, 2): all but oneself
+        if self._area_posts is not None:
+            # field robots steer round their own goal area (a second robot in it is a
+            # penalty); the keeper is given the same posts far off the pitch
+            posts = self._area_posts[side]
+            obstacles = np.concatenate([obstacles, posts], axis=1)
         batches = []
         for planner, idx in self._groups.values():
             whole = len(idx) == n  # one planner for the whole team: no gathers
