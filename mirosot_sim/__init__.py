@@ -1,10 +1,24 @@
 """mirosot-sim: a pymunk MiroSot robot-soccer simulator."""
 
 from mirosot_sim.config import ConfigError, load_league
+from mirosot_sim.match import Match, MatchResult
 from mirosot_sim.physics import RobotSpec, World
 from mirosot_sim.pitch import Pitch
+from mirosot_sim.referee import Event, Referee
 from mirosot_sim.state import TEAMS, WorldState
 
 __version__ = "0.1.0"
 
-__all__ = ["TEAMS", "ConfigError", "Pitch", "RobotSpec", "World", "WorldState", "load_league"]
+__all__ = [
+    "TEAMS",
+    "ConfigError",
+    "Event",
+    "Match",
+    "MatchResult",
+    "Pitch",
+    "Referee",
+    "RobotSpec",
+    "World",
+    "WorldState",
+    "load_league",
+]

@@ -1,0 +1,64 @@
+"""Who may import whom (DESIGN.md): checked on a fresh interpreter."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+CASES = [
+    # (module imported, modules that must not be loaded by it)
+    (
+        "mirosot_sim.physics",
+        [
+            "mirosot_sim.referee",
+            "mirosot_sim.team",
+            "mirosot_sim.match",
+            "mirosot_sim.cli",
+            "gymnasium",
+            "pygame",
+            "planners",
+        ],
+    ),
+    (
+        "mirosot_sim.referee",
+        [
+            "mirosot_sim.team",
+            "mirosot_sim.match",
+            "mirosot_sim.cli",
+            "gymnasium",
+            "pygame",
+            "planners",
+        ],
+    ),
+    (
+        "mirosot_sim.team",
+        ["mirosot_sim.referee", "mirosot_sim.match", "mirosot_sim.cli", "gymnasium", "pygame"],
+    ),
+    ("mirosot_sim.match", ["mirosot_sim.cli", "gymnasium", "pygame"]),
+]
+
+
+@pytest.mark.parametrize("module,forbidden", CASES, ids=[c[0] for c in CASES])
+def test_import_layering(module, forbidden):
+    code = (
+        "import sys, importlib\n"
+        f"importlib.import_module({module!r})\n"
+        "print('\\n'.join(sorted(sys.modules)))\n"
+    )
+    # import the submodule without running mirosot_sim/__init__'s convenience imports
+    code = (
+        "import sys, types, importlib.util, pathlib\n"
+        + (
+            "spec = importlib.util.find_spec('mirosot_sim')\n"
+            "pkg = types.ModuleType('mirosot_sim')\n"
+            "pkg.__path__ = list(spec.submodule_search_locations)\n"
+            "sys.modules['mirosot_sim'] = pkg\n"
+        )
+        + code
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    loaded = set(out.stdout.split())
+    for name in forbidden:
+        assert not any(m == name or m.startswith(name + ".") for m in loaded), (module, name)
