@@ -66,16 +66,17 @@ def _finite(x: np.ndarray) -> np.ndarray:
 
 
 def _stack_paths(paths) -> tuple[np.ndarray, ...]:
-    """(points (B, M, 2), s (B, M), |κ| (B, M), goal (B, 3), heading (B, M)) padded by the end."""
-    if hasattr(paths, "points") and np.ndim(paths.points) == 3:  # PathBatch
-        return paths.points, paths.s, np.abs(paths.curvature), paths.goal, paths.heading
+    """(points (B, M, 2), s (B, M), κ (B, M), goal (B, 3), heading (B, M)) padded by the end."""
+    pts = getattr(paths, "points", None)
+    if pts is not None and (pts.ndim if isinstance(pts, np.ndarray) else np.ndim(pts)) == 3:
+        return pts, paths.s, paths.curvature, paths.goal, paths.heading
     seq: Sequence[Path] = paths if isinstance(paths, list | tuple) else list(paths)
     if len(seq) == 1:  # one path: nothing to pad
         p = seq[0]
         return (
             p.points[None],
             p.s[None],
-            np.abs(p.curvature)[None],
+            p.curvature[None],
             np.asarray(p.goal, dtype=np.float64).reshape(1, 3),
             p.heading[None],
         )
@@ -90,7 +91,7 @@ def _stack_paths(paths) -> tuple[np.ndarray, ...]:
         m = p.points.shape[0]
         pts[b, :m], pts[b, m:] = p.points, p.points[-1]
         s[b, :m], s[b, m:] = p.s, p.s[-1]
-        k[b, :m], k[b, m:] = np.abs(p.curvature), 0.0
+        k[b, :m], k[b, m:] = p.curvature, 0.0
         hd[b, :m], hd[b, m:] = p.heading, p.heading[-1]
         goal[b] = p.goal
     return pts, s, k, goal, hd
@@ -105,6 +106,8 @@ class WheelSpeedController:
         if unknown:
             raise ValueError(f"unknown controller parameter(s) {unknown}; valid: {sorted(names)}")
         self.config = ControllerConfig(**{k: float(v) for k, v in params.items()})
+        self._consts_for: ControllerConfig | None = None
+        self._shape: tuple[int, int] | None = None
 
     @property
     def max_speed(self) -> float:
@@ -137,96 +140,188 @@ class WheelSpeedController:
         )
         return float(out[0, 0]), float(out[0, 1])
 
-    def command_batch(self, paths, poses, v, arrival_speed=0.0, dt: float = 1 / 60) -> np.ndarray:
-        """(B, 2) wheel speeds [ω_R, ω_L] for B robots; paths a PathBatch or list of Path."""
+    def _consts(self) -> tuple:
+        """Per-config scalars of command_batch, as plain floats (computed once)."""
         c = self.config
-        pts, s, kabs, goal, hd = _stack_paths(paths)
+        if self._consts_for is not c:
+            vmax = self.max_speed
+            h = 0.5 * c.axle_length
+            sh = math.sin(c.reverse_hysteresis)
+            self._const = (
+                2.0 * c.max_accel,
+                1.0 / c.max_lat_accel,
+                h / vmax,
+                1.0 / vmax,
+                # rev <=> cos(heading error) < cos(π/2 ± hysteresis) = ∓sin(hysteresis)
+                np.array([sh, 0.0, -sh]),
+                math.cos(c.turn_in_place_angle),
+                np.array([[1.0, 1.0], [h, -h]]) / c.wheel_radius,
+                2.0 * c.max_accel * c.lookahead_base,  # lookahead, scaled like s2
+                2.0 * c.max_accel * c.lookahead_gain,
+            )
+            self._consts_for = c
+        return self._const
+
+    def command_batch(self, paths, poses, v, arrival_speed=0.0, dt: float = 1 / 60) -> np.ndarray:
+        """(B, 2) wheel speeds [ω_R, ω_L] for B robots; paths a PathBatch or list of Path.
+
+        paths may be any object with stacked ``points`` (B, M, 2), ``s``, ``curvature``,
+        ``heading`` (B, M) and ``goal`` (B, 3) arrays, each row padded by repeating its end
+        (s nondecreasing along a row, as arc length is).
+        """
+        c = self.config
+        two_a, inv_alat, h_vmax, inv_vmax, cos_rev, cos_spin, wheel_matrix, la0, la1 = (
+            self._consts()
+        )
+        pts, s, kap, goal, hd = _stack_paths(paths)
         B, M = s.shape
-        poses = np.asarray(poses, dtype=np.float64).reshape(B, 3)
+        poses = np.asarray(poses, dtype=np.float64)
+        if poses.shape != (B, 3):
+            poses = poses.reshape(B, 3)
         v = _per_robot(v, B)
-        v_arr = _per_robot(arrival_speed, B)
-        # Noisy or missing measurements must not poison the output.
-        poses = _finite(poses)
-        v = _finite(v)
-        v_arr = np.minimum(np.maximum(_finite(np.abs(v_arr)), 0.0), self.max_speed)
-        # Work on x and y separately: reductions over a length-2 axis are slow.
-        px, py = pts[..., 0], pts[..., 1]
-        x, y, th = poses[:, 0], poses[:, 1], poses[:, 2]
-        rows = np.arange(B)
+        if isinstance(arrival_speed, _SCALARS):
+            va2 = float(arrival_speed) ** 2
+            check = va2
+        else:
+            va = _per_robot(arrival_speed, B)
+            va2 = va * va
+            check = sum(va.tolist())
+        # Noisy or missing measurements must not poison the output (rare: a slow path).
+        check += sum(poses.ravel().tolist()) + sum(v.tolist())
+        if not math.isfinite(check):
+            return self._command_sanitised(paths, poses, v, arrival_speed, dt)
+        # Points as complex numbers: x and y in one array, one op for both.
+        if pts.dtype != np.float64 or pts.strides[-1] != 8:
+            pts = np.ascontiguousarray(pts, dtype=np.float64)
+        z = pts.view(np.complex128)[..., 0]
+        if not z.flags.c_contiguous:
+            z = z.copy()
+        if poses.strides[1] != 8:
+            poses = np.ascontiguousarray(poses)
+        zp = poses[:, :2].view(np.complex128)[:, 0]
+        th = poses[:, 2]
+        if self._shape != (B, M):
+            self._index_arrays(B, M)
+        offs, seg_ends = self._offs, self._seg_ends
+        # Arc length scaled by 2a, the form the braking profile uses (v² = v0² + 2a·ds).
+        s2 = s * two_a
 
         # Nearest sampled point, then a lookahead point further along the path.
-        dx = px - x[:, None]
-        dy = py - y[:, None]
-        near = (dx * dx + dy * dy).argmin(1)
-        s_near = s[rows, near]
-        total = s[:, -1]
-        look = c.lookahead_base + c.lookahead_gain * np.abs(v)
-        s_look = s_near + look
-        idx = np.minimum((s < s_look[:, None]).sum(1), M - 1)
-        tx, ty = px[rows, idx], py[rows, idx]
-        # Past the end, aim along the final tangent so the arrival heading is kept.
-        over = np.maximum(s_look - total, 0.0)
-        past = over > 0
-        if past.any():
-            h_end = hd[:, -1]
-            tx = np.where(past, px[:, -1] + over * np.cos(h_end), tx)
-            ty = np.where(past, py[:, -1] + over * np.sin(h_end), ty)
+        near = np.abs(z - zp[:, None]).argmin(1)
+        # reduceat segments [row start + near, next row start): flat indices interleaved
+        seg = seg_ends.copy()
+        fnear = np.add(near, offs, out=seg[0::2])
+        s2_near = s2.reshape(-1)[fnear]
+        s2_look = s2_near + (np.abs(v) * la1 + la0)
+        # First sample at or beyond s_look (s is sorted; 0 when the lookahead is past the end).
+        tz = z.reshape(-1)[(s2 < s2_look[:, None]).argmin(1) + offs]
+        s2_end = s2[:, -1]
+        over = s2_look - s2_end
+        if max(over.tolist()) > 0.0:
+            # Past the end, aim along the final tangent so the arrival heading is kept.
+            over = over * (1.0 / two_a)
+            tz = np.where(over > 0.0, z[:, -1] + over * np.exp(1j * hd[:, -1]), tz)
 
-        # Speed profile: curvature limit ahead, braking to the arrival speed at the end.
-        two_a = 2.0 * c.max_accel
-        v_lim = self._speed_limit(kabs)
-        ds = s - s_near[:, None]
-        brake = np.sqrt(v_lim * v_lim + two_a * np.maximum(ds, 0.0))
-        v_prof = np.where(ds >= 0.0, brake, np.inf).min(1)
-        v_end = np.sqrt(v_arr * v_arr + two_a * np.maximum(total - s_near, 0.0))
-        v_des = np.minimum(np.minimum(v_prof, v_end), self.max_speed)
+        # Speed profile: min over the samples ahead of sqrt(v_lim² + 2a·ds), and braking to
+        # the arrival speed at the end. sqrt is monotonic, so the min is taken on squares,
+        # and v_lim² + 2a(s - s_near) = (v_lim² + 2a s) - 2a s_near: one reduction per row
+        # over [near, M), by reduceat on the flat (B, M) array.
+        k = np.abs(kap)
+        q = k * h_vmax
+        q += inv_vmax
+        np.square(q, out=q)
+        k *= inv_alat
+        # 1/v_lim² = max(|κ|/a_lat, ((1 + L|κ|/2)/v_max)²): lateral and wheel limits.
+        np.maximum(q, k, out=q)
+        np.divide(1.0, q, out=q)
+        q += s2
+        q_min = np.minimum.reduceat(q.reshape(-1), seg)[0::2]
+        # Every term is >= 2a·s_near in floating point too (rounding is monotonic): the
+        # difference is >= 0 and its sqrt is never NaN.
+        v_des = np.sqrt(np.minimum(q_min, s2_end + va2) - s2_near)
 
         # Forward or backwards: whichever face points along the path (with hysteresis).
-        rx, ry = tx - x, ty - y
-        err_fwd = _wrap(np.arctan2(ry, rx) - th)
+        # e: target in the robot frame; |heading error| > π/2 ± hyst <=> e.x < ∓sin(hyst)|e|.
+        r = tz - zp
+        e = r * np.exp(th * -1j)
+        dist = np.abs(r)
         # Stateless hysteresis from the measured motion: keep the current driving
         # direction unless the path clearly lies on the other side.
-        hyst = np.where(np.abs(v) > 0.05, c.reverse_hysteresis, 0.0)
-        thresh = 0.5 * np.pi + np.where(v < 0, -hyst, hyst)
-        rev = np.abs(err_fwd) > thresh
-        sgn = np.where(rev, -1.0, 1.0)
-        alpha = _wrap(err_fwd + np.where(rev, np.pi, 0.0))  # error of the driving face
+        ct = cos_rev[np.searchsorted(_HYST_EDGES, v, "right")]
+        sgn = np.copysign(1.0, e.real - ct * dist)  # -1: drive backwards
+        a = e * sgn  # target seen from the driving face
+        ar, ai = a.real, a.imag
 
         # Pure pursuit: κ = 2 sin α / distance to the target point.
-        dist_t = np.maximum(np.hypot(rx, ry), 1e-9)
-        kappa = 2.0 * np.sin(alpha) / dist_t
-        v_cmd = v_des * np.minimum(np.maximum(np.cos(alpha), 0.0), 1.0)
-        v_cmd = np.minimum(v_cmd, self._speed_limit(np.abs(kappa)))
-        spin = np.abs(alpha) > c.turn_in_place_angle
-        v_cmd = np.where(spin, 0.0, v_cmd)
+        dc = np.maximum(dist, 1e-9)
+        cos_a = ar / dc
+        kappa = (ai + ai) / (dc * dc)
+        drive = cos_a >= cos_spin  # else |α| > turn_in_place_angle: turn on the spot
+        kk = np.abs(kappa)
+        v_lim = 1.0 / np.maximum(np.sqrt(kk * inv_alat), kk * h_vmax + inv_vmax)
+        v_cmd = np.minimum(v_des * (cos_a * drive), v_lim)
         # Acceleration limit relative to the measured speed (in the driving direction).
         v_meas = sgn * v
         dv = c.max_accel * dt
-        v_cmd = np.minimum(np.maximum(v_cmd, v_meas - dv), v_meas + dv)
-        v_cmd = np.maximum(v_cmd, 0.0)
-        omega = np.where(spin, c.heading_gain * alpha, v_cmd * kappa)
+        v_cmd = np.maximum(np.minimum(np.maximum(v_cmd, v_meas - dv), v_meas + dv), 0.0)
+        vo = np.empty((2, B))  # (v, ω) of each robot
+        v_signed, omega = vo[0], vo[1]
+        np.multiply(v_cmd, kappa, out=omega)
+        if np.count_nonzero(drive) != B:
+            spin = np.logical_not(drive)
+            np.copyto(omega, c.heading_gain * np.arctan2(ai, ar), where=spin)
         # If braking cannot bring v under sqrt(a_lat/κ) this frame, widen the turn instead:
         # |v ω| <= a_lat keeps the lateral acceleration (and v <= sqrt(a_lat/κ)) in bounds.
         w_cap = c.max_lat_accel / np.maximum(v_cmd, 1e-9)
-        omega = np.minimum(np.maximum(omega, -w_cap), w_cap)
+        np.copysign(np.minimum(np.abs(omega), w_cap), omega, out=omega)
 
         # At the goal: stop and align with the goal heading (either face).
-        to_goal = np.hypot(goal[:, 0] - x, goal[:, 1] - y)
-        done = (to_goal < c.goal_tolerance) | (total <= 1e-12)
-        h_err = _wrap(goal[:, 2] - th)
-        h_err = _wrap(2.0 * h_err) / 2.0  # nearest of θg, θg + π
-        v_signed = np.where(done, 0.0, sgn * v_cmd)
-        omega = np.where(done, c.heading_gain * h_err, omega)
+        np.multiply(sgn, v_cmd, out=v_signed)
+        if goal.strides[1] != 8:
+            goal = np.ascontiguousarray(goal)
+        to_goal = np.abs(goal[:, :2].view(np.complex128)[:, 0] - zp)
+        if min(to_goal.tolist()) < c.goal_tolerance or min(s2_end.tolist()) <= 1e-12 * two_a:
+            done = (to_goal < c.goal_tolerance) | (s[:, -1] <= 1e-12)
+            g2 = np.exp((goal[:, 2] - th) * 2j)  # nearest of θg, θg + π
+            np.copyto(v_signed, 0.0, where=done)
+            np.copyto(omega, (0.5 * c.heading_gain) * np.arctan2(g2.imag, g2.real), where=done)
 
-        wheels = np.empty((B, 2))
-        half = 0.5 * c.axle_length * omega
-        np.divide(v_signed + half, c.wheel_radius, out=wheels[:, 0])
-        np.divide(v_signed - half, c.wheel_radius, out=wheels[:, 1])
-        # Saturate by scaling both wheels: keeps the curvature, respects the wheel limit.
-        peak = np.maximum(np.abs(wheels[:, 0]), np.abs(wheels[:, 1]))
-        if (peak > c.max_wheel_speed).any():
-            scale = np.where(
-                peak > c.max_wheel_speed, c.max_wheel_speed / np.maximum(peak, 1e-300), 1.0
-            )
-            wheels *= scale[:, None]
+        # ω_R,L = (v ± ω L/2) / r for every robot in one product.
+        wheels = vo.T @ wheel_matrix
+        flat = wheels.ravel().tolist()
+        w_max = c.max_wheel_speed
+        if not (max(flat) <= w_max and min(flat) >= -w_max and math.isfinite(sum(flat))):
+            wheels = self._saturate(wheels)
+        return wheels
+
+    def _index_arrays(self, B: int, M: int) -> None:
+        """Flat index of each row's first sample, and a template of reduceat's segments
+        (each row ends where the next one starts), cached for the last shape."""
+        self._offs = np.arange(0, B * M, M)
+        self._seg_ends = np.zeros(2 * B - 1, dtype=np.intp)
+        self._seg_ends[1::2] = self._offs[1:]
+        self._shape = (B, M)
+
+    def _saturate(self, wheels: np.ndarray) -> np.ndarray:
+        """Scale both wheels of a row to the wheel limit (keeps the curvature); no NaN."""
+        c = self.config
+        wheels = np.nan_to_num(wheels)
+        peak = np.abs(wheels).max(1)
+        over = peak > c.max_wheel_speed
+        if over.any():
+            wheels[over] *= (c.max_wheel_speed / peak[over])[:, None]
         return _finite(wheels)
+
+    def _command_sanitised(self, paths, poses, v, arrival_speed, dt) -> np.ndarray:
+        """command_batch with NaN/inf measurements replaced (np.nan_to_num)."""
+        B = poses.shape[0]
+        va = np.minimum(np.nan_to_num(np.abs(_per_robot(arrival_speed, B))), self.max_speed)
+        return self.command_batch(
+            paths, np.nan_to_num(poses), np.nan_to_num(v), np.ascontiguousarray(va), dt
+        )
+
+
+_SCALARS = (int, float)
+
+# Edges of the measured speed for the reverse hysteresis: v < -0.05, |v| <= 0.05, v > 0.05.
+_HYST_EDGES = np.array([-0.05, np.nextafter(0.05, 1.0)])
