@@ -2,9 +2,10 @@
 
 Attraction towards the goal (conical far away, quadratic within ``att_radius``) plus a
 repulsion from each obstacle within ``influence`` of its surface. The path follows the
-normalised force with step ``step``; it stops at the goal or after ``max_steps`` (a local
-minimum, the method's known failure), then a straight segment closes to the goal and the
-clearance check reports the result honestly.
+normalised force with step ``step``; it stops at the goal or after ``max_steps``, or when
+it stalls in a local minimum (the method's known failure: it then oscillates in place),
+then a straight segment closes to the goal and the clearance check reports the result
+honestly. All robots are integrated together, positions as complex numbers.
 """
 
 from __future__ import annotations
@@ -15,7 +16,12 @@ import numpy as np
 
 from . import _validate
 from .base import ClearanceConfig, Planner
-from .path import Path, path_from_points
+from .path import Path, PathBatch, paths_from_points_batch
+
+# Every STALL_WINDOW steps, a path that moved less than STALL_FRACTION of the distance
+# it travelled is oscillating in a local minimum: it is closed there.
+STALL_WINDOW = 16
+STALL_FRACTION = 0.25
 
 
 @dataclasses.dataclass(frozen=True)
@@ -33,31 +39,56 @@ class APFPlanner(Planner):
     Config = APFConfig
 
     def plan(self, start, goal, obstacles=None) -> Path:
-        cfg = self.config
         s, g = _validate.start_goal(start, goal)
         obs = _validate.obstacles(obstacles)
-        x = np.array(s[:2])
-        goal_xy = np.array(g[:2])
+        return self._plan_arrays(np.array([s]), np.array([g]), obs[None])[0]
+
+    def plan_batch(self, starts, goals, obstacles=None) -> PathBatch:
+        s, g = _validate.batch_arrays(starts, goals)
+        obs = _validate.obstacles(obstacles, batch=s.shape[0])
+        return self._plan_arrays(s, g, obs)
+
+    def _plan_arrays(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray) -> PathBatch:
+        cfg = self.config
+        B, k = starts.shape[0], obs.shape[1]
+        h = cfg.step
+        x = starts[:, 0] + 1j * starts[:, 1]
+        g = goals[:, 0] + 1j * goals[:, 1]
+        o = obs[..., 0] + 1j * obs[..., 1]  # (B, k)
         body = cfg.robot_radius + cfg.obstacle_radius
-        pts = [x.copy()]
-        for _ in range(cfg.max_steps):
-            to_g = goal_xy - x
-            dg = float(np.hypot(*to_g))
-            if dg <= cfg.step:
+        inv_infl = 1.0 / cfg.influence
+        pts = np.empty((B, cfg.max_steps + 2), dtype=np.complex128)
+        pts[:, 0] = x
+        count = np.ones(B, dtype=np.intp)  # samples so far
+        active = np.ones(B, dtype=bool)
+        ref = x
+        last = cfg.max_steps + 1  # the last column written
+        for i in range(cfg.max_steps):
+            to_g = g - x
+            dg = np.abs(to_g)
+            active &= dg > h
+            if i % STALL_WINDOW == 0 and i:
+                active &= np.abs(x - ref) >= (STALL_FRACTION * STALL_WINDOW) * h
+                ref = x
+            if not np.count_nonzero(active):
+                last = i
                 break
-            force = cfg.k_att * to_g / max(dg, cfg.att_radius)
-            if obs.shape[0]:
-                rel = x - obs
-                d = np.hypot(rel[:, 0], rel[:, 1])
-                rho = np.maximum(d - body, 1e-3)
-                mag = np.where(
-                    rho < cfg.influence, cfg.k_rep * (1 / rho - 1 / cfg.influence) / rho**2, 0.0
-                )
-                force = force + (mag / np.maximum(d, 1e-9)) @ rel
-            fn = float(np.hypot(*force))
-            if fn < 1e-12:
-                break  # exact equilibrium: a local minimum
-            x = x + cfg.step * force / fn
-            pts.append(x.copy())
-        pts.append(goal_xy)
-        return path_from_points(np.array(pts), g, obs, cfg.clearance, self.name)
+            force = to_g * (cfg.k_att / np.maximum(dg, cfg.att_radius))
+            if k:
+                rel = x[:, None] - o
+                d = np.abs(rel)
+                inv = 1.0 / np.maximum(d - body, 1e-3)
+                # k_rep (1/ρ - 1/influence) / ρ² inside the influence zone, else 0
+                mag = np.maximum(inv - inv_infl, 0.0) * (inv * inv)
+                mag *= cfg.k_rep
+                force += (rel * (mag / np.maximum(d, 1e-9))).sum(1)
+            fn = np.abs(force)
+            active &= fn >= 1e-12  # exact equilibrium: a local minimum
+            x = x + force * (h * active / np.maximum(fn, 1e-12))
+            pts[:, i + 1] = x
+            count += active
+        pts[:, last + 1 :] = g[:, None]  # (unwritten columns: keep them finite)
+        pts[np.arange(B), count] = g
+        m = int(count.max()) + 1
+        xy = np.ascontiguousarray(pts[:, :m]).view(np.float64).reshape(B, m, 2)
+        return paths_from_points_batch(xy, count + 1, goals, obs, cfg.clearance, self.name)

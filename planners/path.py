@@ -168,67 +168,76 @@ def paths_from_points_batch(
     """path_from_points for B polylines at once: points (B, M, 2), row b valid up to count[b].
 
     Rows whose polyline has repeated points (which path_from_points drops) are built one by
-    one; the others in one vectorised pass with the same arithmetic. The result is padded
-    the way the controller pads a list of paths.
+    one; the others in one vectorised pass (x, y as complex numbers; the same quantities up
+    to rounding). The result is padded the way the controller pads a list of paths: the
+    padding repeats each row's last point first, so that padded segments have zero length
+    and every quantity can be computed on the whole array.
     """
     points = np.array(points, dtype=np.float64)  # a copy: the padding is written into it
     B, M, _ = points.shape
-    n = np.full(B, M, dtype=np.intp) if count is None else np.asarray(count, dtype=np.intp)
+    goals = np.asarray(goals, dtype=np.float64)
+    z = points.view(np.complex128)[..., 0]  # (B, M), writes go to points
     rows = np.arange(B)
-    px, py = points[..., 0], points[..., 1]
-    seg = np.hypot(px[:, 1:] - px[:, :-1], py[:, 1:] - py[:, :-1])  # (B, M-1)
-    real = np.arange(M - 1) < (n - 1)[:, None]  # segments inside each polyline
-    slow = ((seg <= 1e-12) & real).any(1) | (n < 2)
+    if count is None:
+        n = np.full(B, M, dtype=np.intp)
+        padded = False
+    else:
+        n = np.array(count, dtype=np.intp)
+        padded = bool(np.count_nonzero(n < M))
+    if padded:
+        pad = np.arange(M) >= n[:, None]
+        z[...] = np.where(pad, z[rows, np.maximum(n - 1, 0)][:, None], z)
+    e = z[:, 1:] - z[:, :-1]  # (B, M-1) segments
+    seg = np.abs(e)
+    short = seg <= 1e-12
+    if padded:
+        short &= ~pad[:, 1:]
+    slow = short.any(1) | (n < 2)
     s = np.empty((B, M))
     s[:, 0] = 0.0
     np.cumsum(seg, axis=1, out=s[:, 1:])
     # Tangents: central differences inside, one-sided at both ends (np.gradient).
-    dx, dy = np.empty((B, M)), np.empty((B, M))
+    d = np.empty((B, M), dtype=np.complex128)
     if M > 2:
-        dx[:, 1:-1] = (px[:, 2:] - px[:, :-2]) / 2.0
-        dy[:, 1:-1] = (py[:, 2:] - py[:, :-2]) / 2.0
-    dx[:, 0], dy[:, 0] = px[:, 1] - px[:, 0], py[:, 1] - py[:, 0]
+        np.subtract(z[:, 2:], z[:, :-2], out=d[:, 1:-1])
+    d[:, 0] = e[:, 0]
     last = np.maximum(n - 1, 1)
-    dx[rows, last] = px[rows, last] - px[rows, last - 1]
-    dy[rows, last] = py[rows, last] - py[rows, last - 1]
-    heading = np.arctan2(dy, dx)
-    total = s[rows, last]
+    d[rows, last] = e[rows, last - 1]
+    heading = np.arctan2(d.imag, d.real)
+    total = s[:, -1]
     zero_len = total == 0.0
     if zero_len.any():
         heading[zero_len] = goals[zero_len, 2:3]
     # Signed Menger curvature inside, ends copied, 0 on the padding.
     kap = np.zeros((B, M))
     if M >= 3:
-        ax, ay = px[:, 1:-1] - px[:, :-2], py[:, 1:-1] - py[:, :-2]
-        bx, by = px[:, 2:] - px[:, 1:-1], py[:, 2:] - py[:, 1:-1]
-        cx, cy = px[:, 2:] - px[:, :-2], py[:, 2:] - py[:, :-2]
-        cross = ax * by - ay * bx
-        den = np.hypot(ax, ay) * np.hypot(bx, by) * np.hypot(cx, cy)
+        cross = (e[:, :-1].conj() * e[:, 1:]).imag
+        den = seg[:, :-1] * seg[:, 1:] * np.abs(z[:, 2:] - z[:, :-2])
         ok = den > 1e-300
         kap[:, 1:-1] = np.where(ok, 2.0 * cross / np.where(ok, den, 1.0), 0.0)
-        has = n >= 3
-        kap[:, 0] = np.where(has, kap[:, 1], 0.0)
-        lastk = np.where(has, n - 1, 0)
-        kap[rows, lastk] = np.where(has, kap[rows, np.maximum(n - 2, 0)], 0.0)
-        kap[np.arange(M) >= n[:, None]] = 0.0
-        kap[~has] = 0.0
-    # Clearance: distance from every obstacle to the real segments only.
+        kap[:, 0] = kap[:, 1]
+        kap[rows, last] = kap[rows, np.maximum(last - 1, 0)]
+        if padded:
+            kap[pad] = 0.0
+        small = n < 3
+        if small.any():
+            kap[small] = 0.0
+    # Clearance: distance from every obstacle to every segment (padded ones have zero
+    # length: the distance to the last point).
     k = obstacles.shape[1]
     if k == 0:
         clear = np.ones(B, dtype=bool)
         dmin = np.full(B, np.inf)
     else:
-        ox, oy = obstacles[..., 0][:, :, None], obstacles[..., 1][:, :, None]
-        sx, sy = px[:, None, :-1], py[:, None, :-1]
-        ex, ey = (px[:, 1:] - px[:, :-1])[:, None], (py[:, 1:] - py[:, :-1])[:, None]
-        rx, ry = ox - sx, oy - sy
-        dd = ex * ex + ey * ey
-        u = (rx * ex + ry * ey) / np.where(dd > 0, dd, 1.0)
-        u = np.minimum(np.maximum(u, 0.0), 1.0)
-        qx, qy = rx - u * ex, ry - u * ey
-        d2 = qx * qx + qy * qy
-        d2 = np.where(real[:, None, :], d2, np.inf).reshape(B, -1)
-        dmin = np.sqrt(d2[rows, d2.argmin(1)])
+        o = obstacles[..., 0] + 1j * obstacles[..., 1]
+        dd = seg * seg
+        inv_dd = np.divide(1.0, dd, out=np.zeros_like(dd), where=dd > 0)
+        r = o[:, :, None] - z[:, None, :-1]  # (B, k, M-1)
+        u = (r * e.conj()[:, None, :]).real
+        u *= inv_dd[:, None, :]
+        np.clip(u, 0.0, 1.0, out=u)
+        r -= u * e[:, None, :]
+        dmin = np.abs(r).reshape(B, -1).min(1)
         clear = dmin >= clearance
     out = dict(points=points, s=s, curvature=kap, heading=heading, goal=goals.copy())
     out.update(clear=clear, repaired=np.zeros(B, dtype=bool), min_clearance=dmin, count=n)
@@ -236,16 +245,11 @@ def paths_from_points_batch(
         p = path_from_points(points[b, : n[b]], goals[b], obstacles[b], clearance, planner)
         m = p.points.shape[0]
         n[b] = m
-        out["points"][b, :m], out["points"][b, m:] = p.points, p.points[-1]
+        points[b, :m], points[b, m:] = p.points, p.points[-1]
         s[b, :m], s[b, m:] = p.s, p.s[-1]
         kap[b, :m], kap[b, m:] = p.curvature, 0.0
         heading[b, :m], heading[b, m:] = p.heading, p.heading[-1]
         clear[b], dmin[b] = p.clear, p.min_clearance
-    # Padding repeats the last sample of each path (the controller's convention).
-    pad = np.arange(M) >= n[:, None]
-    if pad.any():
-        lp = points[rows, n - 1]
-        points[pad] = np.repeat(lp, pad.sum(1), axis=0)
-        s[pad] = np.repeat(s[rows, n - 1], pad.sum(1))
-        heading[pad] = np.repeat(heading[rows, n - 1], pad.sum(1))
+    if padded:  # padding repeats the last sample of each path (the controller's convention)
+        np.copyto(heading, heading[rows, n - 1][:, None], where=np.arange(M) >= n[:, None])
     return PathBatch(**out, clearance=clearance, lam=None, planner=planner)

@@ -8,7 +8,7 @@ import numpy as np
 
 from . import _validate
 from .base import ClearanceConfig, Planner
-from .path import Path, PathBatch, path_from_points, paths_from_points_batch
+from .path import Path, PathBatch
 
 
 @dataclasses.dataclass(frozen=True)
@@ -25,14 +25,51 @@ class StraightPlanner(Planner):
     def plan(self, start, goal, obstacles=None) -> Path:
         s, g = _validate.start_goal(start, goal)
         obs = _validate.obstacles(obstacles)
-        t = np.linspace(0.0, 1.0, max(self.config.num_points, 2))[:, None]
-        pts = (1 - t) * np.array(s[:2]) + t * np.array(g[:2])
-        return path_from_points(pts, g, obs, self.config.clearance, self.name)
+        return self._plan_arrays(np.array([s]), np.array([g]), obs[None])[0]
 
     def plan_batch(self, starts, goals, obstacles=None) -> PathBatch:
         """All B segments in one vectorised pass (the same arithmetic as plan)."""
         s, g = _validate.batch_arrays(starts, goals)
         obs = _validate.obstacles(obstacles, batch=s.shape[0])
-        t = np.linspace(0.0, 1.0, max(self.config.num_points, 2))[None, :, None]
-        pts = (1 - t) * s[:, None, :2] + t * g[:, None, :2]
-        return paths_from_points_batch(pts, None, g, obs, self.config.clearance, self.name)
+        return self._plan_arrays(s, g, obs)
+
+    def _plan_arrays(self, s: np.ndarray, g: np.ndarray, obs: np.ndarray) -> PathBatch:
+        """Built directly: s = t·length, κ = 0, one heading, clearance to the one segment."""
+        B = s.shape[0]
+        m = max(self.config.num_points, 2)
+        t = np.linspace(0.0, 1.0, m)
+        a = s[:, 0] + 1j * s[:, 1]
+        e = (g[:, 0] + 1j * g[:, 1]) - a  # (B,) the segment
+        z = np.empty((B, m), dtype=np.complex128)
+        np.multiply.outer(e, t, out=z)
+        z += a[:, None]
+        z[:, -1] = g[:, 0] + 1j * g[:, 1]  # exactly the goal
+        length = np.abs(e)
+        heading = np.arctan2(e.imag, e.real)
+        zero = length == 0.0
+        if zero.any():
+            heading[zero] = g[zero, 2]
+        k = obs.shape[1]
+        if k:
+            r = (obs[..., 0] + 1j * obs[..., 1]) - a[:, None]  # (B, k)
+            dd = length * length
+            inv = np.divide(1.0, dd, out=np.zeros(B), where=dd > 0)
+            u = (r * e.conj()[:, None]).real * inv[:, None]
+            np.clip(u, 0.0, 1.0, out=u)
+            dmin = np.abs(r - u * e[:, None]).min(1)
+        else:
+            dmin = np.full(B, np.inf)
+        cfg = self.config
+        return PathBatch(
+            points=z.view(np.float64).reshape(B, m, 2),
+            s=length[:, None] * t,
+            curvature=np.zeros((B, m)),
+            heading=np.repeat(heading[:, None], m, axis=1),
+            goal=g.copy(),
+            clear=dmin >= cfg.clearance,
+            repaired=np.zeros(B, dtype=bool),
+            min_clearance=dmin,
+            clearance=cfg.clearance,
+            lam=None,
+            planner=self.name,
+        )
