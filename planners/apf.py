@@ -2,10 +2,12 @@
 
 Attraction towards the goal (conical far away, quadratic within ``att_radius``) plus a
 repulsion from each obstacle within ``influence`` of its surface. The path follows the
-normalised force with step ``step``; it stops at the goal or after ``max_steps``, or when
-it stalls in a local minimum (the method's known failure: it then oscillates in place),
-then a straight segment closes to the goal and the clearance check reports the result
-honestly. All robots are integrated together, positions as complex numbers.
+normalised force with step ``step`` (outside every influence zone the streamline is the
+straight line to the goal, followed in one jump up to the next zone); it stops at the
+goal or after ``max_steps``, or when it stalls in a local minimum (the method's known
+failure: it then oscillates in place), then a straight segment closes to the goal and the
+clearance check reports the result honestly. The polyline is resampled to ``num_points``
+samples evenly spaced along it. All robots are integrated together (complex positions).
 """
 
 from __future__ import annotations
@@ -30,8 +32,9 @@ class APFConfig(ClearanceConfig):
     att_radius: float = 0.1
     k_rep: float = 0.002
     influence: float = 0.15
-    step: float = 0.01
-    max_steps: int = 600
+    step: float = 0.03
+    max_steps: int = 200
+    num_points: int = 48
 
 
 class APFPlanner(Planner):
@@ -56,13 +59,16 @@ class APFPlanner(Planner):
         g = goals[:, 0] + 1j * goals[:, 1]
         o = obs[..., 0] + 1j * obs[..., 1]  # (B, k)
         body = cfg.robot_radius + cfg.obstacle_radius
-        inv_infl = 1.0 / cfg.influence
-        pts = np.empty((B, cfg.max_steps + 2), dtype=np.complex128)
+        reach = body + cfg.influence  # centre distance where the repulsion starts
+        # k_rep (1/ρ - 1/influence) / ρ² = (c/ρ - c/influence) (c/ρ)² with c³ = k_rep
+        c = cfg.k_rep ** (1.0 / 3.0)
+        c_infl = c / cfg.influence
+        k_att, att_radius = cfg.k_att, cfg.att_radius
+        pts = np.empty((B, cfg.max_steps + 1), dtype=np.complex128)
         pts[:, 0] = x
         count = np.ones(B, dtype=np.intp)  # samples so far
         active = np.ones(B, dtype=bool)
         ref = x
-        last = cfg.max_steps + 1  # the last column written
         for i in range(cfg.max_steps):
             to_g = g - x
             dg = np.abs(to_g)
@@ -71,24 +77,36 @@ class APFPlanner(Planner):
                 active &= np.abs(x - ref) >= (STALL_FRACTION * STALL_WINDOW) * h
                 ref = x
             if not np.count_nonzero(active):
-                last = i
                 break
-            force = to_g * (cfg.k_att / np.maximum(dg, cfg.att_radius))
+            force = to_g * (k_att / np.maximum(dg, att_radius))
+            # Outside every influence zone the force is the attraction alone, whose
+            # streamline is the straight line to the goal: jump to the nearest zone.
+            free = dg - h
             if k:
                 rel = x[:, None] - o
                 d = np.abs(rel)
-                inv = 1.0 / np.maximum(d - body, 1e-3)
-                # k_rep (1/ρ - 1/influence) / ρ² inside the influence zone, else 0
-                mag = np.maximum(inv - inv_infl, 0.0) * (inv * inv)
-                mag *= cfg.k_rep
-                force += (rel * (mag / np.maximum(d, 1e-9))).sum(1)
+                inv = c / np.maximum(d - body, 1e-3)
+                mag = np.maximum(inv - c_infl, 0.0)  # 0 outside the influence zone
+                mag *= inv * inv
+                mag /= np.maximum(d, 1e-9)
+                force += np.vecdot(mag, rel)  # Σ_j mag_j rel_j
+                np.minimum(free, np.minimum.reduce(d, 1) - reach, out=free)
             fn = np.abs(force)
             active &= fn >= 1e-12  # exact equilibrium: a local minimum
-            x = x + force * (h * active / np.maximum(fn, 1e-12))
+            np.maximum(free, h, out=free)
+            x = x + force * np.divide(free, fn, out=np.zeros(B), where=active)
             pts[:, i + 1] = x
             count += active
-        pts[:, last + 1 :] = g[:, None]  # (unwritten columns: keep them finite)
-        pts[np.arange(B), count] = g
+        # The polyline start .. stop, closed by a straight segment to the goal (padded with
+        # the goal), resampled to num_points samples evenly spaced along its length.
         m = int(count.max()) + 1
-        xy = np.ascontiguousarray(pts[:, :m]).view(np.float64).reshape(B, m, 2)
-        return paths_from_points_batch(xy, count + 1, goals, obs, cfg.clearance, self.name)
+        raw = np.where(np.arange(m) >= count[:, None], g[:, None], pts[:, :m])
+        s = np.zeros((B, m))
+        np.cumsum(np.abs(raw[:, 1:] - raw[:, :-1]), axis=1, out=s[:, 1:])
+        t = np.linspace(0.0, 1.0, cfg.num_points)
+        out = np.empty((B, cfg.num_points), dtype=np.complex128)
+        for b in range(B):
+            out[b] = np.interp(t * s[b, -1], s[b], raw[b])
+        out[:, -1] = g
+        xy = out.view(np.float64).reshape(B, cfg.num_points, 2)
+        return paths_from_points_batch(xy, None, goals, obs, cfg.clearance, self.name)
