@@ -18,7 +18,7 @@ import numpy as np
 
 from . import _validate
 from .base import ClearanceConfig, Planner
-from .path import Path, PathBatch, paths_from_points_batch
+from .path import Path, PathBatch, resampled_paths_batch
 
 # Every STALL_WINDOW steps, a path that moved less than STALL_FRACTION of the distance
 # it travelled is oscillating in a local minimum: it is closed there.
@@ -64,7 +64,7 @@ class APFPlanner(Planner):
         c = cfg.k_rep ** (1.0 / 3.0)
         c_infl = c / cfg.influence
         k_att, att_radius = cfg.k_att, cfg.att_radius
-        pts = np.empty((B, cfg.max_steps + 1), dtype=np.complex128)
+        pts = np.empty((B, cfg.max_steps + 2), dtype=np.complex128)
         pts[:, 0] = x
         count = np.ones(B, dtype=np.intp)  # samples so far
         active = np.ones(B, dtype=bool)
@@ -97,16 +97,6 @@ class APFPlanner(Planner):
             x = x + force * np.divide(free, fn, out=np.zeros(B), where=active)
             pts[:, i + 1] = x
             count += active
-        # The polyline start .. stop, closed by a straight segment to the goal (padded with
-        # the goal), resampled to num_points samples evenly spaced along its length.
-        m = int(count.max()) + 1
-        raw = np.where(np.arange(m) >= count[:, None], g[:, None], pts[:, :m])
-        s = np.zeros((B, m))
-        np.cumsum(np.abs(raw[:, 1:] - raw[:, :-1]), axis=1, out=s[:, 1:])
-        t = np.linspace(0.0, 1.0, cfg.num_points)
-        out = np.empty((B, cfg.num_points), dtype=np.complex128)
-        for b in range(B):
-            out[b] = np.interp(t * s[b, -1], s[b], raw[b])
-        out[:, -1] = g
-        xy = out.view(np.float64).reshape(B, cfg.num_points, 2)
-        return paths_from_points_batch(xy, None, goals, obs, cfg.clearance, self.name)
+        return resampled_paths_batch(
+            pts, count, goals, obs, cfg.clearance, self.name, cfg.num_points
+        )

@@ -253,3 +253,33 @@ def paths_from_points_batch(
     if padded:  # padding repeats the last sample of each path (the controller's convention)
         np.copyto(heading, heading[rows, n - 1][:, None], where=np.arange(M) >= n[:, None])
     return PathBatch(**out, clearance=clearance, lam=None, planner=planner)
+
+
+def resampled_paths_batch(
+    pts: np.ndarray,
+    count: np.ndarray,
+    goals: np.ndarray,
+    obstacles: np.ndarray,
+    clearance: float,
+    planner: str,
+    num_points: int,
+) -> PathBatch:
+    """Integrated polylines (field planners) closed to the goal and resampled.
+
+    pts (B, N) complex holds each row's samples up to count[b]; a straight segment closes
+    each row to its goal, and the polyline is resampled to num_points samples evenly spaced
+    along its length (each row on its own: a row's result does not depend on the others).
+    """
+    B = pts.shape[0]
+    g = goals[:, 0] + 1j * goals[:, 1]
+    m = int(count.max()) + 1
+    raw = np.where(np.arange(m) >= count[:, None], g[:, None], pts[:, :m])
+    s = np.zeros((B, m))
+    np.cumsum(np.abs(raw[:, 1:] - raw[:, :-1]), axis=1, out=s[:, 1:])
+    t = np.linspace(0.0, 1.0, num_points)
+    out = np.empty((B, num_points), dtype=np.complex128)
+    for b in range(B):
+        out[b] = np.interp(t * s[b, -1], s[b], raw[b])
+    out[:, -1] = g
+    xy = out.view(np.float64).reshape(B, num_points, 2)
+    return paths_from_points_batch(xy, None, goals, obstacles, clearance, planner)

@@ -3,9 +3,14 @@
 Move-to-goal field: two hyperbolic spirals (radius ``de``, smoothing ``kr``) around
 centres at ±de beside the goal, so every streamline arrives at the goal along its
 heading; avoid-obstacle field: radial, blended in with a Gaussian of width ``delta``
-outside ``d_min`` (pure repulsion inside). The unit field is integrated into a path
-with step ``step``. Default de, kr and delta are Lim et al.'s evolved values in metres;
-d_min is our clearance so that the path keeps it.
+outside ``d_min`` (pure repulsion inside). The unit field is integrated into a path with
+a step that grows with the distance to the goal and to the nearest obstacle's ``d_min``
+(``step_gain`` times the smaller, between ``step`` and ``max_step``: the field bends on
+those scales), then resampled to ``num_points`` samples. A path that stalls (oscillating
+where the fields cancel, or circling the goal) is closed by a straight segment there, as
+one that reaches ``max_steps``; the clearance check reports the result honestly.
+Default de, kr and delta are Lim et al.'s evolved values in metres; d_min is our
+clearance so that the path keeps it. All robots are integrated together (complex).
 """
 
 from __future__ import annotations
@@ -17,7 +22,7 @@ import numpy as np
 
 from . import _validate
 from .base import ClearanceConfig, Planner
-from .path import Path, path_from_points
+from .path import Path, PathBatch, resampled_paths_batch
 
 
 @dataclasses.dataclass(frozen=True)
@@ -27,7 +32,10 @@ class UnivectorConfig(ClearanceConfig):
     delta: float = 0.0457
     d_min: float = 0.13
     step: float = 0.01
-    max_steps: int = 800
+    max_step: float = 0.1
+    step_gain: float = 0.4
+    max_steps: int = 400
+    num_points: int = 48
 
 
 def _spiral(px: float, py: float, cw: bool, de: float, kr: float) -> float:
@@ -57,7 +65,7 @@ class UnivectorPlanner(Planner):
     Config = UnivectorConfig
 
     def field(self, x: float, y: float, goal, obs: np.ndarray) -> float:
-        """Field direction (rad, world frame) at (x, y)."""
+        """Field direction (rad, world frame) at (x, y) (the scalar form of the field)."""
         cfg = self.config
         gx, gy, gth = goal
         c, s = math.cos(gth), math.sin(gth)
@@ -78,17 +86,108 @@ class UnivectorPlanner(Planner):
             )
         return phi
 
-    def plan(self, start, goal, obstacles=None) -> Path:
+    def field_batch(self, x: np.ndarray, goals: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        """Field directions (B,) unit complex at positions x (B,) complex (as field())."""
+        g = goals[:, 0] + 1j * goals[:, 1]
+        eg = np.exp(1j * goals[:, 2])
+        o = obs[..., 0] + 1j * obs[..., 1]
+        return self._field(x, g, eg, o, _offsets(obs.shape[0], obs.shape[1]))[0]
+
+    def _field(self, x, g, eg, o, offs):
+        """(unit field vector, distance to the nearest obstacle or inf) at x (B,) complex."""
         cfg = self.config
+        de, kr = cfg.de, cfg.kr
+        B = x.shape[0]
+        q = (x - g) * eg.conj()  # goal frame
+        # Both spirals at once: row 0 counter-clockwise about +de, row 1 clockwise about -de.
+        p = q + _SPIRAL_CENTRES * de
+        rho = np.abs(p)
+        outer = np.pi - (0.5 * np.pi * (de + kr)) / (rho + kr)
+        if min(rho.ravel().tolist()) <= de:
+            outer = np.where(rho > de, outer, (0.5 * np.pi) * np.sqrt(rho * (1.0 / de)))
+        # direction θ ± turn, θ = angle of p (0 at the centre itself, as atan2(0, 0))
+        # (no in-place complex products: their SIMD loop rounds differently by length,
+        # and a robot's path must not depend on the batch it is planned in)
+        unit = np.divide(p, rho, out=np.ones((2, B), dtype=np.complex128), where=rho > 0)
+        dirs = np.exp(_SPIRAL_TURN * outer) * unit
+        w = np.clip((q.imag + de) * (0.5 / de), 0.0, 1.0)  # weight of the ccw spiral
+        v = dirs[1] + w * (dirs[0] - dirs[1])
+        un = np.abs(v)
+        # world frame, unit length (atan2(0, 0) = 0: along the goal heading)
+        u = np.divide(eg, un, out=eg.copy(), where=un > 0) * np.where(un > 0, v, 1.0)
+        if o.shape[1] == 0:
+            return u, np.full(B, np.inf)
+        rel = x[:, None] - o
+        d = np.abs(rel)
+        j = d.argmin(1) + offs
+        r = d.reshape(-1)[j]
+        ua = np.divide(rel.reshape(-1)[j], r, out=np.ones(B, dtype=np.complex128), where=r > 0)
+        gap = np.maximum(r - cfg.d_min, 0.0)
+        gw = np.exp(gap * gap * (-0.5 / cfg.delta**2))  # 1 inside d_min: pure repulsion
+        ua -= u
+        ua *= gw
+        u += ua
+        un = np.abs(u)
+        return np.divide(u, un, out=u, where=un > 0), r
+
+    def plan(self, start, goal, obstacles=None) -> Path:
         s, g = _validate.start_goal(start, goal)
         obs = _validate.obstacles(obstacles)
-        x, y = s[0], s[1]
-        pts = [(x, y)]
-        for _ in range(cfg.max_steps):
-            if math.hypot(g[0] - x, g[1] - y) <= cfg.step:
+        return self._plan_arrays(np.array([s]), np.array([g]), obs[None])[0]
+
+    def plan_batch(self, starts, goals, obstacles=None) -> PathBatch:
+        s, g = _validate.batch_arrays(starts, goals)
+        obs = _validate.obstacles(obstacles, batch=s.shape[0])
+        return self._plan_arrays(s, g, obs)
+
+    def _plan_arrays(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray) -> PathBatch:
+        cfg = self.config
+        B = starts.shape[0]
+        h = cfg.step
+        x = starts[:, 0] + 1j * starts[:, 1]
+        g = goals[:, 0] + 1j * goals[:, 1]
+        eg = np.exp(1j * goals[:, 2])
+        o = obs[..., 0] + 1j * obs[..., 1]
+        offs = _offsets(B, obs.shape[1])
+        pts = np.empty((B, cfg.max_steps + 2), dtype=np.complex128)
+        pts[:, 0] = x
+        count = np.ones(B, dtype=np.intp)
+        active = np.ones(B, dtype=bool)
+        travel = np.zeros(B)
+        ref, ref_travel = x, travel
+        for i in range(cfg.max_steps):
+            dg = np.abs(g - x)
+            active &= dg > h
+            if i % STALL_WINDOW == 0 and i:
+                # oscillating in place or circling: it moved far less than it travelled
+                moved = np.abs(x - ref)
+                active &= moved >= STALL_FRACTION * (travel - ref_travel)
+                ref, ref_travel = x, travel
+            if not np.count_nonzero(active):
                 break
-            phi = self.field(x, y, g, obs)
-            x, y = x + cfg.step * math.cos(phi), y + cfg.step * math.sin(phi)
-            pts.append((x, y))
-        pts.append((g[0], g[1]))
-        return path_from_points(np.array(pts), g, obs, cfg.clearance, self.name)
+            u, r = self._field(x, g, eg, o, offs)
+            # step: step_gain x (distance to the goal, or beyond d_min), within the limits
+            length = np.minimum(dg, r - cfg.d_min)
+            length *= cfg.step_gain
+            np.clip(length, h, cfg.max_step, out=length)
+            length *= active
+            x = x + u * length
+            travel = travel + length
+            pts[:, i + 1] = x
+            count += active
+        return resampled_paths_batch(
+            pts, count, goals, obs, cfg.clearance, self.name, cfg.num_points
+        )
+
+
+# Every STALL_WINDOW steps, a path that moved less than STALL_FRACTION of the length it
+# travelled is stuck (oscillating where the fields cancel, or circling): it is closed there.
+STALL_WINDOW = 16
+STALL_FRACTION = 0.3
+
+_SPIRAL_CENTRES = np.array([-1j, 1j])[:, None]  # p - i·de (ccw), p + i·de (cw)
+_SPIRAL_TURN = np.array([1j, -1j])[:, None]  # θ + turn, θ - turn
+
+
+def _offsets(B: int, k: int) -> np.ndarray:
+    return np.arange(0, B * k, k) if k else np.zeros(B, dtype=np.intp)
