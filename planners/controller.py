@@ -194,7 +194,7 @@ class WheelSpeedController:
         if pts.dtype != np.float64 or pts.strides[-1] != 8:
             pts = np.ascontiguousarray(pts, dtype=np.float64)
         z = pts.view(np.complex128)[..., 0]
-        if not z.flags.c_contiguous:
+        if pts.strides[1] != 16 or pts.strides[0] != 16 * M:  # not C-contiguous
             z = z.copy()
         if poses.strides[1] != 8:
             poses = np.ascontiguousarray(poses)

@@ -73,6 +73,16 @@ def main() -> None:
     a = np.random.default_rng(1).normal(size=(10, 48, 2))
     bare = best_of(lambda: a @ np.eye(2), args.repeats)
     print(f"baseline: one small numpy matmul = {bare:.2f} µs")
+    # The controller alone: one command_batch for 10 robots on 48-sample Bézier paths.
+    planned = [(get_planner("bezier_like").plan_batch(st, gl, obs), st) for st, gl, obs in data]
+    zeros = np.zeros(10)
+    turn = iter(range(10**9))
+
+    def command():
+        paths, st = planned[next(turn) % len(planned)]
+        ctrl.command_batch(paths, st[:, :3], st[:, 3], zeros, 1 / 60)
+
+    print(f"controller: command_batch, 10 robots x 48 samples = {best_of(command, 3000):.1f} µs")
     rows = []
     for name in list_planners():
         p = get_planner(name)
