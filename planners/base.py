@@ -5,13 +5,12 @@ from __future__ import annotations
 import dataclasses
 import math
 from abc import ABC, abstractmethod
-from collections.abc import Sequence
 from typing import Any, ClassVar
 
 import numpy as np
 
 from . import _validate
-from .path import Path
+from .path import Path, PathBatch
 
 
 @dataclasses.dataclass(frozen=True)
@@ -89,11 +88,18 @@ class Planner(ABC):
         return f"{type(self).__name__}({self.config})"
 
     @abstractmethod
-    def plan(self, start, goal, obstacles=None) -> Path:
-        """Plan one path; see the class docstring for shapes and units."""
+    def _plan_arrays(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray) -> PathBatch:
+        """Plan validated arrays: starts (B, 4), goals (B, 3), obstacles (B, k, 2)."""
 
-    def plan_batch(self, starts, goals, obstacles=None) -> Sequence[Path]:
-        """Plan for B robots: starts (B, 4), goals (B, 3), obstacles (B, k, 2) or (k, 2)."""
+    def plan(self, start, goal, obstacles=None) -> Path:
+        """Plan one path: start (x, y, theta, v), goal (x, y, theta), obstacles (k, 2)."""
+        s, g = _validate.start_goal(start, goal)
+        obs = _validate.obstacles(obstacles)
+        return self._plan_arrays(np.array([s]), np.array([g]), obs[None])[0]
+
+    def plan_batch(self, starts, goals, obstacles=None) -> PathBatch:
+        """Plan B paths in one vectorised pass: starts (B, 4), goals (B, 3), obstacles
+        (B, k, 2) or (k, 2); a PathBatch (a sequence of Path)."""
         s, g = _validate.batch_arrays(starts, goals)
         obs = _validate.obstacles(obstacles, batch=s.shape[0])
-        return [self.plan(s[b], g[b], obs[b]) for b in range(s.shape[0])]
+        return self._plan_arrays(s, g, obs)

@@ -35,10 +35,9 @@ from functools import lru_cache
 
 import numpy as np
 
-from . import _validate
 from .base import ClearanceConfig, Planner
 from .bezier import bernstein_like_derivatives, check_lambda
-from .path import Path, PathBatch
+from .path import PathBatch
 
 # Squared distance added for obstacles the repair must ignore (near an end point).
 _IGNORE = 1e30
@@ -385,18 +384,6 @@ class BezierPlanner(Planner):
             lam=cfg.lam_value,
             planner=self.name,
         )
-
-    def plan(self, start, goal, obstacles=None) -> Path:
-        """Plan one path; start (x, y, theta, v), goal (x, y, theta), obstacles (k, 2)."""
-        s, g = _validate.start_goal(start, goal)
-        obs = _validate.obstacles(obstacles)
-        return self._plan_arrays(np.array([s]), np.array([g]), obs[None])[0]
-
-    def plan_batch(self, starts, goals, obstacles=None) -> PathBatch:
-        """Plan B paths in one vectorised pass; returns a PathBatch (a sequence of Path)."""
-        s, g = _validate.batch_arrays(starts, goals)
-        obs = _validate.obstacles(obstacles, batch=s.shape[0])
-        return self._plan_arrays(s, g, obs)
 
 
 class BezierLikePlanner(BezierPlanner):

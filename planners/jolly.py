@@ -13,11 +13,10 @@ from functools import lru_cache
 
 import numpy as np
 
-from . import _validate
 from .base import ClearanceConfig, Planner
 from .bezier import bernstein_like_derivatives, signed_curvature
 from .geometry import cumulative_length, segment_distances_xy
-from .path import Path, PathBatch
+from .path import PathBatch
 
 
 @dataclasses.dataclass(frozen=True)
@@ -57,16 +56,6 @@ class JollyCubicPlanner(Planner):
     name = "jolly_cubic"
     Config = JollyConfig
     chunk: int = 8  # candidates per robot checked in the first pass
-
-    def plan(self, start, goal, obstacles=None) -> Path:
-        s, g = _validate.start_goal(start, goal)
-        obs = _validate.obstacles(obstacles)
-        return self._plan_arrays(np.array([s]), np.array([g]), obs[None])[0]
-
-    def plan_batch(self, starts, goals, obstacles=None) -> PathBatch:
-        s, g = _validate.batch_arrays(starts, goals)
-        obs = _validate.obstacles(obstacles, batch=s.shape[0])
-        return self._plan_arrays(s, g, obs)
 
     def _plan_arrays(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray) -> PathBatch:
         cfg = self.config

@@ -6,9 +6,8 @@ import dataclasses
 
 import numpy as np
 
-from . import _validate
 from .base import ClearanceConfig, Planner
-from .path import Path, PathBatch
+from .path import PathBatch
 
 
 @dataclasses.dataclass(frozen=True)
@@ -21,17 +20,6 @@ class StraightPlanner(Planner):
 
     name = "straight"
     Config = StraightConfig
-
-    def plan(self, start, goal, obstacles=None) -> Path:
-        s, g = _validate.start_goal(start, goal)
-        obs = _validate.obstacles(obstacles)
-        return self._plan_arrays(np.array([s]), np.array([g]), obs[None])[0]
-
-    def plan_batch(self, starts, goals, obstacles=None) -> PathBatch:
-        """All B segments in one vectorised pass (the same arithmetic as plan)."""
-        s, g = _validate.batch_arrays(starts, goals)
-        obs = _validate.obstacles(obstacles, batch=s.shape[0])
-        return self._plan_arrays(s, g, obs)
 
     def _plan_arrays(self, s: np.ndarray, g: np.ndarray, obs: np.ndarray) -> PathBatch:
         """Built directly: s = t·length, κ = 0, one heading, clearance to the one segment."""

@@ -20,9 +20,8 @@ import math
 
 import numpy as np
 
-from . import _validate
 from .base import ClearanceConfig, Planner
-from .path import Path, PathBatch, resampled_paths_batch
+from .path import PathBatch, resampled_paths_batch
 
 
 @dataclasses.dataclass(frozen=True)
@@ -129,16 +128,6 @@ class UnivectorPlanner(Planner):
         u += ua
         un = np.abs(u)
         return np.divide(u, un, out=u, where=un > 0), r
-
-    def plan(self, start, goal, obstacles=None) -> Path:
-        s, g = _validate.start_goal(start, goal)
-        obs = _validate.obstacles(obstacles)
-        return self._plan_arrays(np.array([s]), np.array([g]), obs[None])[0]
-
-    def plan_batch(self, starts, goals, obstacles=None) -> PathBatch:
-        s, g = _validate.batch_arrays(starts, goals)
-        obs = _validate.obstacles(obstacles, batch=s.shape[0])
-        return self._plan_arrays(s, g, obs)
 
     def _plan_arrays(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray) -> PathBatch:
         cfg = self.config
