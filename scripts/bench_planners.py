@@ -101,10 +101,10 @@ def main() -> None:
     straight = dict((n, s) for n, s, _ in rows)["straight"]
     print(
         f"{'planner':12s} {'single µs':>10s} {'replans/s':>10s} {'frame10 µs':>11s} "
-        f"{'x straight':>10s} {'x numpy op':>10s} {'match x real-time':>18s}"
+        f"{'x straight':>10s} {'x numpy op':>10s} {'planning-only x RT':>18s}"
     )
     for name, s_us, f_us in rows:
-        # one frame per 1/60 s of match time: real-time factor = (1e6/60) / frame cost
+        # an upper bound: the real-time factor if planning were a match's only cost
         rt = (1e6 / 60) / f_us
         print(
             f"{name:12s} {s_us:10.1f} {1e6 / s_us:10.0f} {f_us:11.1f} "
