@@ -66,10 +66,14 @@ def run(args: argparse.Namespace) -> int:
 
         result = match.run(seconds=args.seconds, progress=show)
     if args.json:
-        print(json.dumps(result.to_dict(), indent=2))
+        print(json.dumps(result.to_dict(), indent=2, allow_nan=False))
     else:
         print(summary(result))
     return 0
+
+
+def speed(result: MatchResult) -> str:
+    return f"{result.real_time_factor:.1f}x" if result.wall_seconds > 0 else "-"
 
 
 def summary(result: MatchResult) -> str:
@@ -79,7 +83,7 @@ def summary(result: MatchResult) -> str:
         f"{result.league} league  blue ({result.planners['blue']}) {s['blue']} - "
         f"{s['yellow']} yellow ({result.planners['yellow']})  "
         f"{clock(result.sim_seconds)} played in {result.wall_seconds:.1f} s "
-        f"({result.real_time_factor:.1f}x real time), seed {result.seed}"
+        f"({speed(result)} real time), seed {result.seed}"
     )
     rows = []
     for t in TEAMS:

@@ -77,13 +77,13 @@ def run(args: argparse.Namespace) -> int:
         "sim_seconds": world.t,
         "frames": world.frame,
         "wall_seconds": wall,
-        "real_time_factor": world.t / wall if wall > 0 else float("inf"),
+        "real_time_factor": world.t / wall if wall > 0 else 0.0,
         "ball_distance_m": ball_path,
         "ball_final": [float(v) for v in prev.ball],
         "teams": teams,
     }
     if args.json:
-        print(json.dumps(summary, indent=2))
+        print(json.dumps(summary, indent=2, allow_nan=False))
         return 0
     print(
         f"scene: {world.league.name} league, {summary['sim_seconds']:.1f} s simulated in "

@@ -23,7 +23,8 @@ class MatchResult:
 
     @property
     def real_time_factor(self) -> float:
-        return self.sim_seconds / self.wall_seconds if self.wall_seconds > 0 else float("inf")
+        """Match seconds per wall second (0 when nothing was played)."""
+        return self.sim_seconds / self.wall_seconds if self.wall_seconds > 0 else 0.0
 
     def to_dict(self) -> dict[str, Any]:
         out = asdict(self)

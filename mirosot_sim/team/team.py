@@ -129,6 +129,12 @@ class Team:
         """Roles, targets and every robot's path from the observed (n, 6) own robots,
         (m, 6) other robots and the ball [x, y, vx, vy]."""
         n = self.n
+        if n == 0:
+            plan = TeamPlan(
+                roles=[], goals=np.zeros((0, 3)), starts=np.zeros((0, 4)), arrive=np.zeros(0)
+            )
+            self.last = plan
+            return plan
         rows = own.tolist()
         b = tuple(ball.tolist())
         cost = time_to_ball(rows, b, -side, self.robot.max_speed, self.turn_rate)

@@ -132,3 +132,14 @@ def test_mixed_planners_and_bad_input():
         m.run(seconds=-1)
     with pytest.raises(ValueError, match=r"seed must be a whole number"):
         Match.from_config("middle", seed=-2)
+
+
+@pytest.mark.parametrize("blue,yellow", [(0, 3), (1, 1), (0, 0), (2, 1)])
+def test_uneven_and_empty_teams_play(blue, yellow):
+    m = Match.from_config("small", blue_size=blue, yellow_size=yellow, seed=1)
+    r = m.run(seconds=3)
+    assert r.sim_seconds == pytest.approx(3.0)
+    assert r.events[0]["kind"] == "kickoff"
+    assert m.world.state().robots["blue"].shape == (blue, 6)
+    if blue:
+        assert r.stats["blue"]["distance_m"] > 0.0
