@@ -102,7 +102,42 @@ class Team:
         self.clock = PlannerClock()
         self.last: TeamPlan | None = None
         self._area_posts = self._goal_area_posts(pitch) if n > 1 else None
+        self._stalled = [0] * n  # frames each robot has been blocked short of its target
+        self._backing = [0] * n  # frames left of backing off
+        self._back_to: dict[int, tuple[float, float, float]] = {}  # where each backs off to
+        self._pitch = pitch
         self._other_rows: dict[int, np.ndarray] = {}
+
+    # a robot blocked this long backs off for a moment, as a team's own software would,
+    # rather than pushing until the referee has to separate it
+    STALL_FRAMES = 45
+    BACK_FRAMES = 20
+    BACK_DISTANCE = 0.15  # m
+
+    def _unjam(self, rows: list, others: np.ndarray, goals: np.ndarray, arrive: np.ndarray):
+        """Send robots that are blocked short of their targets backwards, away from whatever
+        blocks them (in place on ``goals`` and ``arrive``)."""
+        for i, (x, y, th, vx, vy, _) in enumerate(rows):
+            if self._backing[i] == 0:
+                far = math.hypot(goals[i, 0] - x, goals[i, 1] - y) > 0.05
+                slow = math.hypot(vx, vy) < 0.05
+                self._stalled[i] = self._stalled[i] + 1 if (far and slow) else 0
+                if self._stalled[i] < self.STALL_FRAMES:
+                    continue
+                self._stalled[i] = 0
+                self._backing[i] = self.BACK_FRAMES
+                # straight back along the heading, whichever face points away from the goal
+                ux, uy = math.cos(th), math.sin(th)
+                if ux * (goals[i, 0] - x) + uy * (goals[i, 1] - y) > 0:
+                    ux, uy = -ux, -uy
+                bx, by = x + ux * self.BACK_DISTANCE, y + uy * self.BACK_DISTANCE
+                m = self.robot.radius + 0.01
+                bx = min(max(bx, -self._pitch.half_length + m), self._pitch.half_length - m)
+                by = min(max(by, -self._pitch.half_width + m), self._pitch.half_width - m)
+                self._back_to[i] = (bx, by, th)
+            self._backing[i] -= 1
+            goals[i] = self._back_to[i]
+            arrive[i] = 0.0
 
     def _goal_area_posts(self, pitch: Pitch) -> dict[int, np.ndarray]:
         """Per side, (n, 3, 2) virtual obstacles filling the own goal area, for each robot."""
@@ -142,6 +177,7 @@ class Team:
         depth = [hl - side * r[0] for r in rows]
         roles = self.roles.assign(cost, depth)
         goals, arrive = self.tactics.targets(roles, rows, b, side)
+        self._unjam(rows, others, goals, arrive)
         # [x, y, θ, forward speed]
         starts = np.array(
             [(x, y, th, vx * math.cos(th) + vy * math.sin(th)) for x, y, th, vx, vy, _ in rows]

@@ -113,3 +113,31 @@ def test_the_keeper_guards_the_line_where_the_ball_will_cross(world, tactics):
     assert goals[0, 0] == pytest.approx(line)
     assert goals[0, 1] == pytest.approx(max(min(expect, p.goal_half_width), -p.goal_half_width))
     assert arrive[0] == 0.0
+
+
+def test_a_blocked_robot_backs_off_instead_of_pushing_on():
+    from mirosot_sim.team import Team
+
+    world = World.from_config("middle", blue=2, yellow=1)
+    lg = world.league
+    team = Team(
+        "blue",
+        2,
+        world.pitch,
+        world.robot,
+        world.ball_radius,
+        lg.ball.rolling_resistance,
+        "bezier_like",
+    )
+    # blue's striker faces a parked yellow robot with the ball behind it: it is blocked
+    world.place_robot("blue", 1, -0.30, 0.0, 0.0)
+    world.place_robot("yellow", 0, -0.20, 0.0, 0.0)
+    world.place_ball(0.2, 0.0)
+    backed = False
+    for _ in range(240):
+        s = world.state()
+        wheels = team.act(s.robots["blue"], s.robots["yellow"], s.ball, -1, world.control_dt)
+        world.set_team_wheel_speeds("blue", wheels)
+        world.step(1)
+        backed |= any(b > 0 for b in team._backing)
+    assert backed
