@@ -15,21 +15,11 @@ import time
 import numpy as np
 
 from planners import WheelSpeedController, get_planner, list_planners
+from planners.scenes import random_scene
 
 
 def scenes(rng, n, robots=10, k=9):
-    lo, hi = np.array([-1.1, -0.9]), np.array([1.1, 0.9])
-    out = []
-    for _ in range(n):
-        obs = rng.uniform(lo, hi, size=(robots, k, 2))
-        st = np.c_[
-            rng.uniform(lo, hi, (robots, 2)),
-            rng.uniform(-np.pi, np.pi, robots),
-            rng.uniform(-1, 2, robots),
-        ]
-        gl = np.c_[rng.uniform(lo, hi, (robots, 2)), rng.uniform(-np.pi, np.pi, robots)]
-        out.append((st, gl, obs))
-    return out
+    return [random_scene(rng, robots, k) for _ in range(n)]
 
 
 def best_of(fn, repeats):

@@ -10,6 +10,7 @@ import pytest
 
 from planners import WheelSpeedController, get_planner
 from planners.controller import ControllerConfig
+from planners.scenes import random_scene
 
 
 def _wrap(a):
@@ -81,15 +82,7 @@ class Stacked:
 
 
 def scene(rng, robots=10, k=9):
-    lo, hi = np.array([-1.1, -0.9]), np.array([1.1, 0.9])
-    obs = rng.uniform(lo, hi, size=(robots, k, 2))
-    st = np.c_[
-        rng.uniform(lo, hi, (robots, 2)),
-        rng.uniform(-np.pi, np.pi, robots),
-        rng.uniform(-1, 2, robots),
-    ]
-    gl = np.c_[rng.uniform(lo, hi, (robots, 2)), rng.uniform(-np.pi, np.pi, robots)]
-    return st, gl, obs
+    return random_scene(rng, robots, k)
 
 
 @pytest.mark.parametrize(

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from planners import get_planner
+from planners.scenes import random_scene
 
 CLEAR = 0.053 + 0.053 + 0.015
 FAST = ["apf", "jolly_cubic", "straight", "univector"]
@@ -11,16 +12,8 @@ FAST = ["apf", "jolly_cubic", "straight", "univector"]
 
 def scenes(seed, n=3, robots=10, k=9):
     rng = np.random.default_rng(seed)
-    lo, hi = np.array([-1.1, -0.9]), np.array([1.1, 0.9])
     for _ in range(n):
-        obs = rng.uniform(lo, hi, size=(robots, k, 2))
-        st = np.c_[
-            rng.uniform(lo, hi, (robots, 2)),
-            rng.uniform(-np.pi, np.pi, robots),
-            rng.uniform(-1, 2, robots),
-        ]
-        gl = np.c_[rng.uniform(lo, hi, (robots, 2)), rng.uniform(-np.pi, np.pi, robots)]
-        yield st, gl, obs
+        yield random_scene(rng, robots, k)
 
 
 @pytest.mark.parametrize("name", FAST)
