@@ -49,6 +49,7 @@ class BodyIO:
                 pass
         self.read()
         self.view = np.frombuffer(self._get.float_buf())
+        self.columns, self.stride = read_layout(read_fields)
 
     def read(self) -> None:
         """Refill ``self.view`` with the read fields of every body."""
@@ -69,3 +70,25 @@ class BodyIO:
             arr.num = full
         else:
             pb.set_space_bodies(self.space, self.write_fields, self._set)
+
+
+def read_layout(fields: pb.BodyFields) -> tuple[dict[pb.BodyFields, int], int]:
+    """Column of each field in a batch record, and the record length (floats).
+
+    pymunk 7.4 packs fields in its own order and says where (``get_body_layout``); 7.3
+    packed them in flag order.
+    """
+    floats = [
+        (pb.BodyFields.POSITION, 2), (pb.BodyFields.ANGLE, 1), (pb.BodyFields.VELOCITY, 2),
+        (pb.BodyFields.ANGULAR_VELOCITY, 1), (pb.BodyFields.FORCE, 2), (pb.BodyFields.TORQUE, 1),
+    ]  # fmt: skip
+    get_layout = getattr(pb, "get_body_layout", None)
+    if get_layout is not None:
+        layout = get_layout(fields)
+        return {f: layout[f][0] for f, _ in floats if f in fields}, layout.float_stride
+    columns, at = {}, 0
+    for f, width in floats:
+        if f in fields:
+            columns[f] = at
+            at += width
+    return columns, at

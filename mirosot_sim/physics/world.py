@@ -155,7 +155,13 @@ class World:
         nb = len(got)
         self._vel = np.zeros((nb, 2))
         self._io = BodyIO(self.space, _STATE_FIELDS, pb.BodyFields.VELOCITY, self._vel)
-        self._snap = self._io.view.reshape(nb, 6)  # [x, y, a, vx, vy, ω]; reads refill it
+        cols, stride = self._io.columns, self._io.stride
+        self._snap = self._io.view.reshape(nb, stride)  # every read refills it
+        F = pb.BodyFields
+        p, a, v, w = cols[F.POSITION], cols[F.ANGLE], cols[F.VELOCITY], cols[F.ANGULAR_VELOCITY]
+        self._col_angle, self._col_omega, self._col_vel = a, w, v
+        self._robot_cols = np.array([p, p + 1, a, v, v + 1, w])  # -> [x, y, θ, vx, vy, ω]
+        self._ball_cols = np.array([p, p + 1, v, v + 1])  # -> [x, y, vx, vy]
         self._floor_vel = self._vel[1 + n : 1 + 3 * n].reshape(n, 2, 2)  # [robot, wheel, xy]
         self._cs = np.zeros((n, 2))
         self._gain, self._limit = motor_gain(self.robot, self.dt)
@@ -304,9 +310,9 @@ class World:
         cs3 = self._cs[:, None, :]
         snap = self._snap  # refilled in place by every read
         theta, omega, moving, out = (
-            snap[1 : 1 + n, 2],
-            snap[1 : 1 + n, 5],
-            snap[: 1 + n, 3:5],
+            snap[1 : 1 + n, self._col_angle],
+            snap[1 : 1 + n, self._col_omega],
+            snap[: 1 + n, self._col_vel : self._col_vel + 2],
             vel[: 1 + n],
         )
         heading = np.zeros(n)
@@ -340,8 +346,8 @@ class World:
         if self._state is not None:
             return self._state
         snap = self._snap
-        ball = snap[0, [0, 1, 3, 4]].copy()
-        rob = snap[1 : 1 + self.n_robots].copy()
+        ball = snap[0, self._ball_cols]
+        rob = snap[1 : 1 + self.n_robots][:, self._robot_cols]
         rob[:, 2] = wrap_angle(rob[:, 2])
         robots, wheels, cmds = {}, {}, {}
         for team in TEAMS:

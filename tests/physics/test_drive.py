@@ -199,7 +199,7 @@ def test_the_fast_batch_path_matches_pymunk_batch():
         worlds[1]._vel,
         fast=False,
     )
-    worlds[1]._snap = worlds[1]._io.view.reshape(-1, 6)
+    worlds[1]._snap = worlds[1]._io.view.reshape(-1, worlds[1]._io.stride)
     assert worlds[0]._io.fast and not worlds[1]._io.fast
     for w in worlds:
         w.set_all_wheel_speeds(np.tile([[60.0, 20.0]], (w.n_robots, 1)))
