@@ -108,12 +108,12 @@ class BezierLikeConfig(BezierConfig):
 
 
 @lru_cache(maxsize=64)
-def _stacks(lam: float, m: int, N: int) -> tuple[np.ndarray, np.ndarray]:
-    """Basis rows per curve order n < N, zero-padded to N columns (read-only).
+def _stacks(lam: float, m: int, N: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Basis rows per curve order n < N, zero-padded to N (read-only).
 
-    V (N, m, N): values on the uniform grid of m points; D (N, 2m, N): [d/dt; d²/dt²].
-    Gathering them by each robot's order lets one matmul evaluate curves of different
-    orders at once.
+    V (N, m, N): values on the uniform grid of m points, and VT (N, N, m) the same
+    transposed; DT (N, N, 2m): [d/dt, d²/dt²] side by side. Gathering them by each
+    robot's order lets one matmul evaluate curves of different orders at once.
     """
     t = np.linspace(0.0, 1.0, m)
     V = np.zeros((N, m, N))
@@ -125,24 +125,48 @@ def _stacks(lam: float, m: int, N: int) -> tuple[np.ndarray, np.ndarray]:
         V[n, :, : n + 1] = b
         D[n, :m, : n + 1] = d1
         D[n, m:, : n + 1] = d2
-    V.setflags(write=False)
-    D.setflags(write=False)
-    return V, D
+    VT = np.ascontiguousarray(V.transpose(0, 2, 1))
+    DT = np.ascontiguousarray(D.transpose(0, 2, 1))
+    for a in (V, VT, DT):
+        a.setflags(write=False)
+    return V, VT, DT
 
 
 @lru_cache(maxsize=64)
 def _indices(B: int, N: int, m: int, k: int) -> tuple[np.ndarray, ...]:
-    """Index helpers for a batch shape (read-only): rows, polygon columns, flat row offsets."""
+    """Index helpers for a batch shape (read-only): rows, polygon columns, flat offsets."""
     out = (
         np.arange(B),
+        np.arange(B)[:, None],
         np.arange(N),
         np.arange(N) >= 2,
-        np.arange(B) * (m * k),
-        np.arange(B)[:, None],
+        np.arange(B * k).reshape(B, k) * m,  # d2.reshape(-1)[i + this]: d2 is (B, k, m)
+        np.arange(B)[:, None] * k,  # (B, k) arrays, flat
+        np.arange(B)[:, None] * m,  # (B, m) arrays, flat
+        np.arange(B)[:, None] * (3 * m),  # samples (B, 3, m), flat
     )
     for a in out:
         a.setflags(write=False)
     return out
+
+
+def _measure(pts: np.ndarray, OA: np.ndarray, flat_km: np.ndarray):
+    """For samples pts (B, 3, m) (rows x, y, 1) and obstacles OA (B, k, 3):
+    squared segment lengths h2 (B, m-1), the sampling allowance (B,), squared distances
+    d2 (B, k, m), each obstacle's closest sample ia (B, k) and its squared distance dj2."""
+    x, y = pts[:, 0], pts[:, 1]
+    hx = x[:, 1:] - x[:, :-1]
+    hy = y[:, 1:] - y[:, :-1]
+    h2 = hx * hx
+    h2 += hy * hy
+    allow = 0.25 * h2.max(1)  # polyline >= sqrt(d² - h²/4) when every sample is >= d
+    d2 = OA @ pts  # |o|² - 2 o·p
+    pp = x * x
+    pp += y * y
+    d2 += pp[:, None, :]
+    ia = d2.argmin(2)
+    dj2 = d2.reshape(-1)[ia + flat_km]
+    return h2, allow, ia, dj2
 
 
 class BezierPlanner(Planner):
@@ -153,75 +177,78 @@ class BezierPlanner(Planner):
 
     # ------------------------------------------------------------------ polygon
     def _polygon(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray):
-        """Padded polygons (B, N, 3) (third column 1), orders (B,), squared chord (B,).
+        """Padded polygons (B, 3, N) (rows x, y, 1), orders (B,), squared chord (B,).
 
-        Also returns the obstacle matrix OA (B, 3, k) = [-2x; -2y; x² + y²] with the
-        squared norm raised by _IGNORE for obstacles within the clearance of an end point
-        (no interior change can clear them), and which obstacles are so (B, k) or None.
+        Also returns the obstacle matrix OA (B, k, 3) = [-2x, -2y, x² + y²] and, for
+        obstacles within the clearance of an end point (no interior change can clear
+        them), a (B, k) penalty the repair adds to their distances, or None.
         """
         cfg = self.config
         B, k = starts.shape[0], obs.shape[1]
         K = min(cfg.max_obstacles, k)
         hp = 1 if cfg.use_goal_heading else 0
         N = 3 + hp + K + (cfg.max_inserted if cfg.repair else 0)
-        rows = _indices(B, N, cfg.num_points, k)[0]
+        rows, r2 = _indices(B, N, cfg.num_points, k)[:2]
         p0x, p0y, th, v = starts.T
         gx, gy, gth = goals.T
-        chx, chy = gx - p0x, gy - p0y
-        dd = chx * chx + chy * chy
+        chx = gx - p0x
+        chy = gy - p0y
+        dd = chx * chx
+        dd += chy * chy
         dist = np.sqrt(dd)
         hx, hy = np.cos(th), np.sin(th)
         # Leave along the velocity; at rest a symmetric robot may leave backwards.
-        rev = v < 0
         av = np.abs(v)
-        if cfg.allow_reverse:
-            rev = np.where(av < cfg.reverse_speed_eps, hx * chx + hy * chy < 0, rev)
         d_ahead = np.minimum(cfg.ahead_base + cfg.ahead_gain * av, cfg.ahead_max_fraction * dist)
-        sd = np.where(rev, -d_ahead, d_ahead)
-        ctrl = np.empty((B, N, 3))
-        ctrl[:, :, 2] = 1.0
-        ctrl[:, 2:, :2] = goals[:, None, :2]
-        ctrl[:, 0, :2] = starts[:, :2]
-        ctrl[:, 1, 0] = p0x + sd * hx
-        ctrl[:, 1, 1] = p0y + sd * hy
+        if cfg.allow_reverse:
+            rev = np.where(av < cfg.reverse_speed_eps, hx * chx + hy * chy < 0, v < 0)
+        else:
+            rev = v < 0
+        np.negative(d_ahead, out=d_ahead, where=rev)
+        ctrl = np.empty((B, 3, N))
+        cx, cy = ctrl[:, 0], ctrl[:, 1]
+        ctrl[:, 2] = 1.0
+        cx[:, 2:] = gx[:, None]
+        cy[:, 2:] = gy[:, None]
+        cx[:, 0] = p0x
+        cy[:, 0] = p0y
+        cx[:, 1] = p0x + d_ahead * hx
+        cy[:, 1] = p0y + d_ahead * hy
         nv = 0
         OA = ignored = None
         if k:
             ox, oy = obs[..., 0], obs[..., 1]
             relx = ox - p0x[:, None]
             rely = oy - p0y[:, None]
-            cx, cy = chx[:, None], chy[:, None]
+            ccx, ccy = chx[:, None], chy[:, None]
             # Along the chord and across it, both scaled by |chord| (compared likewise).
-            proj = relx * cx + rely * cy
-            lat = np.abs(relx * cy - rely * cx)
+            proj = relx * ccx + rely * ccy
+            lat = np.abs(relx * ccy - rely * ccx)
             on_way = (proj > 0) & (proj < dd[:, None]) & (lat < cfg.corridor * dist[:, None])
             if k > K and (on_way.sum(1) > K).any():
                 # keep the K closest to the chord
                 key = np.where(on_way, lat, np.inf)
                 on_way &= key <= np.sort(key, axis=1)[:, K - 1 : K]
             pick = np.argsort(np.where(on_way, proj, np.inf), axis=1, kind="stable")[:, :K]
-            r2 = rows[:, None]
             valid = on_way[r2, pick]
             nv = valid.sum(1)
-            ctrl[:, 2 : 2 + K, :2] = np.where(valid[..., None], obs[r2, pick], goals[:, None, :2])
+            cx[:, 2 : 2 + K] = np.where(valid, ox[r2, pick], ccx + p0x[:, None])
+            cy[:, 2 : 2 + K] = np.where(valid, oy[r2, pick], ccy + p0y[:, None])
             R2 = cfg.clearance**2
-            dgx, dgy = relx - cx, rely - cy
-            ignored = (relx * relx + rely * rely < R2) | (dgx * dgx + dgy * dgy < R2)
-            OA = np.empty((B, 3, k))
-            np.multiply(ox, -2.0, out=OA[:, 0])
-            np.multiply(oy, -2.0, out=OA[:, 1])
-            o2 = OA[:, 2]
+            dgx, dgy = relx - ccx, rely - ccy
+            near = (relx * relx + rely * rely < R2) | (dgx * dgx + dgy * dgy < R2)
+            # The repair ignores them; distances stay exact for the report.
+            ignored = np.where(near, _IGNORE, 0.0) if near.any() else None
+            OA = np.empty((B, k, 3))
+            np.multiply(obs, -2.0, out=OA[..., :2])
+            o2 = OA[..., 2]
             np.multiply(ox, ox, out=o2)
             o2 += oy * oy
-            if ignored.any():
-                np.add(o2, _IGNORE, out=o2, where=ignored)
-            else:
-                ignored = None
         if hp:
             d_b = np.minimum(cfg.behind_distance, cfg.behind_max_fraction * dist)
             slot = 2 + nv
-            ctrl[rows, slot, 0] = gx - d_b * np.cos(gth)
-            ctrl[rows, slot, 1] = gy - d_b * np.sin(gth)
+            cx[rows, slot] = gx - d_b * np.cos(gth)
+            cy[rows, slot] = gy - d_b * np.sin(gth)
         order = np.asarray(2 + hp + nv, dtype=np.intp)
         if order.ndim == 0:
             order = np.full(B, order)
@@ -233,115 +260,115 @@ class BezierPlanner(Planner):
         m = cfg.num_points
         B, k = starts.shape[0], obs.shape[1]
         ctrl, order, dd, OA, ignored = self._polygon(starts, goals, obs)
-        N = ctrl.shape[1]
-        V, D = _stacks(cfg.lam_value, m, N)
-        rows, col, col2, base, r2 = _indices(B, N, m, k)
+        N = ctrl.shape[2]
+        V, VT, DT = _stacks(cfg.lam_value, m, N)
+        rows, r2, col, col2, flat_km, rowk, rowm, row3m = _indices(B, N, m, k)
         R2 = cfg.clearance**2
         zl = dd == 0.0
-        any_zl = zl.any()
-        Vg = V[order]
-        pts = Vg @ ctrl  # (B, m, 3); the third column is 1 (to an ulp)
+        any_zl = bool(zl.any())
+        pts = ctrl @ VT[order]  # (B, 3, m); the third row is 1 (to an ulp)
         if any_zl:  # start == goal: exactly zero length (basis rows sum to 1 only to 1 ulp)
-            pts[zl, :, :2] = starts[zl, None, :2]
+            pts[zl, :2] = starts[zl, :2, None]
         repaired = np.zeros(B, dtype=bool)
+        if k:
+            h2, allow, ia, dj2 = _measure(pts, OA, flat_km)
+        else:
+            hx = pts[:, 0, 1:] - pts[:, 0, :-1]
+            hy = pts[:, 1, 1:] - pts[:, 1, :-1]
+            h2 = hx * hx + hy * hy
         iters = cfg.max_repair_iters if (cfg.repair and k) else 0
         last_fixed = 2 if cfg.use_goal_heading else 1  # P_{n-1} sets the hitting angle
-        movable = None
+        movable = col2 & (col <= (order - last_fixed)[:, None])
         inserted = np.zeros(B, dtype=bool)
-        near_gap = 0.25 * cfg.clearance
-        for it in range(iters + 1):
-            px, py = pts[..., 0], pts[..., 1]
-            hx = px[:, 1:] - px[:, :-1]
-            hy = py[:, 1:] - py[:, :-1]
-            h2 = hx * hx + hy * hy
-            allow = 0.25 * h2.max(1)  # sampling allowance: polyline >= sqrt(d² - h²/4)
-            if not k:
-                break
-            pp = px * px + py * py
-            d2 = pts @ OA  # (B, m, k): |o|² - 2 p·o (+ _IGNORE)
-            d2 += pp[:, :, None]
-            flat = d2.reshape(B, -1).argmin(1)
-            dmin2 = d2.reshape(-1)[flat + base]
-            viol = dmin2 < R2 + allow
-            if it == iters or not viol.any():
-                break
+        gap = 0.25 * cfg.clearance
+        P = pts.reshape(-1)
+        for it in range(iters):
+            # Obstacles on an end point cannot be cleared: the repair ignores them.
+            djr = dj2 if ignored is None else dj2 + ignored
+            # The two worst obstacles (by their closest samples), worst first.
+            if k > 1:
+                jj = np.argpartition(djr, 1, axis=1)[:, :2] + rowk
+            else:
+                jj = np.repeat(rowk, 2, axis=1)
+            dw2 = djr.reshape(-1)[jj]  # (B, 2)
+            viol = dw2[:, 0] < R2 + allow
             if it == 0:
                 repaired = viol
-                movable = col2 & (col <= (order - last_fixed)[:, None])
-            i = flat // k
-            j = flat - i * k
-            target = np.sqrt(R2 + allow) + cfg.repair_margin
-            # The two worst obstacles: the worst one, and the nearest other one.
-            d2[rows, :, j] = _IGNORE
-            flat2 = d2.reshape(B, -1).argmin(1)
-            db2 = d2.reshape(-1)[flat2 + base]
-            i2 = flat2 // k
-            j2 = flat2 - i2 * k
-            da = np.sqrt(np.maximum(dmin2, 1e-24))
-            db = np.sqrt(np.maximum(db2, 1e-24))
-            a1 = pts[rows, i, :2] - obs[rows, j]  # obstacle -> closest sample
-            a2 = pts[rows, i2, :2] - obs[rows, j2]
-            u1 = a1 / da[:, None]
-            u2 = a2 / db[:, None]
-            if (dmin2 < allow).any():
-                # The obstacle sits on the curve (within one sample spacing): push sideways.
-                tan = pts[rows, np.minimum(i + 1, m - 1), :2] - pts[rows, np.maximum(i - 1, 0), :2]
-                tx, ty = tan[:, 0], tan[:, 1]
-                side = np.where(a1[:, 1] * tx - a1[:, 0] * ty < 0, -1.0, 1.0)
+            if not viol.any():
+                break
+            tgt = np.sqrt(R2 + allow) + cfg.repair_margin
+            dw = np.sqrt(np.maximum(dw2, 1e-24))
+            iw = ia.reshape(-1)[jj]  # their closest samples (B, 2)
+            fx = iw + row3m
+            oj = obs.reshape(-1, 2)[jj]  # (B, 2, 2)
+            ux = (P[fx] - oj[..., 0]) / dw  # unit vectors obstacle -> sample
+            uy = (P[fx + m] - oj[..., 1]) / dw
+            on_curve = dw2 < allow[:, None]
+            if on_curve.any():
+                # The obstacle sits on the curve (within a sample spacing): push sideways.
+                nxt = np.minimum(fx + 1, row3m + (m - 1))
+                prv = np.maximum(fx - 1, row3m)
+                tx, ty = P[nxt] - P[prv], P[nxt + m] - P[prv + m]
+                side = np.where(uy * tx - ux * ty < 0, -1.0, 1.0)
                 side /= np.maximum(np.sqrt(tx * tx + ty * ty), 1e-300)
-                sideways = np.empty_like(u1)
-                sideways[:, 0] = -ty * side
-                sideways[:, 1] = tx * side
-                u1 = np.where((dmin2 < allow)[:, None], sideways, u1)
-            w1 = Vg[rows, i] * movable  # weights of the movable points at those samples
-            w2 = Vg[rows, i2] * movable
-            g11 = (w1 * w1).sum(1)
+                ux = np.where(on_curve, -ty * side, ux)
+                uy = np.where(on_curve, tx * side, uy)
+            W = V[order].reshape(-1, N)[iw + rowm]  # basis weights there (B, 2, N)
+            W *= movable[:, None, :]
+            G = W @ W.transpose(0, 2, 1)  # (B, 2, 2) Gram matrix of the two constraints
+            g11 = G[:, 0, 0]
             push = viol & (g11 > _MIN_WEIGHT2)
             # Least-norm displacement moving the worst sample out to the target and the
             # second one (if nearly violated) to the target or not at all, to first order:
             # a 2 x 2 Gram system solved in closed form.
-            second = push & (db < target + near_gap)
-            n1 = np.where(push, (target - da) * _OVERSHOOT, 0.0)
-            n2 = np.where(second, np.maximum(target - db, 0.0), 0.0)
-            g12 = np.where(second, (w1 * w2).sum(1) * (u1 * u2).sum(1), 0.0)
-            g22 = np.where(second, (w2 * w2).sum(1) + 1e-4, 1.0)
-            g11 += 1e-4
-            det = g11 * g22 - g12 * g12
-            l1 = (g22 * n1 - g12 * n2) / det
-            l2 = (g11 * n2 - g12 * n1) / det
-            delta = (l1[:, None] * w1)[:, :, None] * u1[:, None, :]
-            delta += (l2[:, None] * w2)[:, :, None] * u2[:, None, :]
+            second = push & (dw[:, 1] < tgt + gap) if k > 1 else push & False
+            n1 = np.where(push, (tgt - dw[:, 0]) * _OVERSHOOT, 0.0)
+            n2 = np.where(second, np.maximum(tgt - dw[:, 1], 0.0), 0.0)
+            g12 = np.where(second, G[:, 0, 1] * (ux[:, 0] * ux[:, 1] + uy[:, 0] * uy[:, 1]), 0.0)
+            g22 = np.where(second, G[:, 1, 1] + 1e-4, 1.0)
+            g11 = g11 + 1e-4
+            inv = 1.0 / (g11 * g22 - g12 * g12)
+            l1 = (g22 * n1 - g12 * n2) * inv
+            l2 = (g11 * n2 - g12 * n1) * inv
+            M = np.empty((B, 2, 2))
+            M[:, 0, 0] = l1 * ux[:, 0]
+            M[:, 0, 1] = l2 * ux[:, 1]
+            M[:, 1, 0] = l1 * uy[:, 0]
+            M[:, 1, 1] = l2 * uy[:, 1]
+            delta = M @ W  # (B, 2, N): x and y displacements of the control points
             # Keep one step bounded when constraints conflict (obstacles too close to pass
             # between): the next pass re-linearises.
             big = np.abs(delta).reshape(B, -1).max(1)
-            delta *= np.minimum(1.0, 8.0 * target / np.maximum(big, 1e-300))[:, None, None]
+            delta *= np.minimum(1.0, 8.0 * tgt / np.maximum(big, 1e-300))[:, None, None]
+            ctrl[:, :2] += delta
             if cfg.max_inserted:
                 ins = viol & ~push & ~inserted
                 if ins.any():
                     inserted = inserted | ins
-                    # One offset point beyond the obstacle, on the path's side, between the
-                    # control points around the closest sample (a precomputed shuffle).
-                    pos = np.floor(i * (1.0 / (m - 1)) * order).astype(np.intp) + 1
+                    # One offset point beyond the worst obstacle, on the path's side, between
+                    # the control points around its closest sample (a precomputed shuffle).
+                    pos = np.floor(iw[:, 0] * (1.0 / (m - 1)) * order).astype(np.intp) + 1
                     pos = np.minimum(np.maximum(pos, 2), order + 1 - last_fixed)
                     pos = np.where(ins, pos, N - 1)  # N - 1 is padding for the others
-                    q = obs[rows, j] + (2.0 * target)[:, None] * u1
-                    q = np.where(ins[:, None], q, goals[:, :2])
-                    ctrl = ctrl[r2, col - (col > pos[:, None])]
-                    ctrl[rows, pos, :2] = q
+                    qx = np.where(ins, oj[:, 0, 0] + 2.0 * tgt * ux[:, 0], goals[:, 0])
+                    qy = np.where(ins, oj[:, 0, 1] + 2.0 * tgt * uy[:, 0], goals[:, 1])
+                    ctrl = np.take_along_axis(ctrl, (col - (col > pos[:, None]))[:, None], 2)
+                    ctrl[rows, 0, pos] = qx
+                    ctrl[rows, 1, pos] = qy
                     order = order + ins
-                    Vg = V[order]
                     movable = col2 & (col <= (order - last_fixed)[:, None])
-            ctrl[:, :, :2] += delta
-            pts = Vg @ ctrl
+            pts = ctrl @ VT[order]
             if any_zl:
-                pts[zl, :, :2] = starts[zl, None, :2]
+                pts[zl, :2] = starts[zl, :2, None]
+            P = pts.reshape(-1)
+            h2, allow, ia, dj2 = _measure(pts, OA, flat_km)
 
         # Derivatives and curvature once, from the cached derivative rows.
-        der = D[order] @ ctrl  # (B, 2m, 3)
+        der = ctrl @ DT[order]  # (B, 3, 2m): [P', P''] per coordinate row
         if any_zl:
             der[zl] = 0.0
-        d1x, d1y = der[:, :m, 0], der[:, :m, 1]
-        d2x, d2y = der[:, m:, 0], der[:, m:, 1]
+        d1x, d1y = der[:, 0, :m], der[:, 1, :m]
+        d2x, d2y = der[:, 0, m:], der[:, 1, m:]
         sp2 = d1x * d1x + d1y * d1y
         kappa = np.zeros((B, m))
         # Where the curve is stationary (|P'| = 0) the curvature is undefined: 0 there.
@@ -359,18 +386,16 @@ class BezierPlanner(Planner):
         s[:, 0] = 0.0
         np.cumsum(np.sqrt(h2), axis=1, out=s[:, 1:])
         if k:
-            lb2 = dmin2 - allow
+            # Exact distances of all obstacles. One within the clearance of an end point is
+            # within it of the first or last sample, so such a path is never clear.
+            lb2 = dj2.min(1) - allow
             clear = lb2 >= R2
-            if ignored is not None:  # obstacles on an end point count, and are not clear
-                clear &= ~ignored.any(1)
-                raw = np.where(ignored[:, None, :], d2 - _IGNORE, d2).reshape(B, -1).min(1)
-                lb2 = np.minimum(lb2, raw - allow)
             dmin = np.sqrt(np.maximum(lb2, 0.0))
         else:
             clear = np.ones(B, dtype=bool)
             dmin = np.full(B, np.inf)
         return PathBatch(
-            points=pts[..., :2],
+            points=pts[:, :2].transpose(0, 2, 1).copy(),
             s=s,
             curvature=kappa,
             heading=heading,
@@ -378,7 +403,7 @@ class BezierPlanner(Planner):
             clear=clear,
             repaired=repaired,
             min_clearance=dmin,
-            control_points=ctrl[..., :2],
+            control_points=ctrl[:, :2].transpose(0, 2, 1),
             order=order,
             clearance=cfg.clearance,
             lam=cfg.lam_value,
