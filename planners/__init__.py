@@ -6,6 +6,7 @@ path = get_planner("bezier_like", lam=-0.8).plan((x, y, theta, v), (x, y, theta)
 
 from .bezier_planner import BezierLikePlanner, BezierPlanner, PathBatch
 from .controller import ControllerConfig, WheelSpeedController
+from .joint import plan_together
 from .kinematics import body_velocity, wheel_speeds
 from .path import Path
 from .registry import get_planner, list_planners
@@ -20,5 +21,6 @@ __all__ = [
     "body_velocity",
     "get_planner",
     "list_planners",
+    "plan_together",
     "wheel_speeds",
 ]

@@ -91,6 +91,16 @@ class Planner(ABC):
     def _plan_arrays(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray) -> PathBatch:
         """Plan validated arrays: starts (B, 4), goals (B, 3), obstacles (B, k, 2)."""
 
+    def joint_key(self) -> tuple | None:
+        """Planners returning equal keys can plan together in one call (``_plan_joint``);
+        None: this planner plans alone."""
+        return None
+
+    @classmethod
+    def _plan_joint(cls, parts: list) -> list[PathBatch]:
+        """Plan (planner, starts, goals, obstacles) requests with equal joint keys at once."""
+        raise NotImplementedError(f"{cls.__name__} does not plan jointly")
+
     def plan(self, start, goal, obstacles=None) -> Path:
         """Plan one path: start (x, y, theta, v), goal (x, y, theta), obstacles (k, 2)."""
         s, g = _validate.start_goal(start, goal)

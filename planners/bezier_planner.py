@@ -132,6 +132,16 @@ def _stacks(lam: float, m: int, N: int) -> tuple[np.ndarray, np.ndarray, np.ndar
     return V, VT, DT
 
 
+@lru_cache(maxsize=16)
+def _joint_stacks(lams: tuple[float, ...], m: int, N: int) -> tuple[np.ndarray, ...]:
+    """The stacks of _stacks for several λ, stacked on a leading axis (read-only)."""
+    per_lam = [_stacks(lam, m, N) for lam in lams]
+    out = tuple(np.stack([st[i] for st in per_lam]) for i in range(3))
+    for a in out:
+        a.setflags(write=False)
+    return out
+
+
 @lru_cache(maxsize=64)
 def _indices(B: int, N: int, m: int, k: int) -> tuple[np.ndarray, ...]:
     """Index helpers for a batch shape (read-only): rows, polygon columns, flat offsets."""
@@ -179,7 +189,7 @@ class BezierPlanner(Planner):
     def _polygon(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray):
         """Padded polygons (B, 3, N) (rows x, y, 1), orders (B,), squared chord (B,).
 
-        Also returns the obstacle matrix OA (B, k, 3) = [-2x, -2y, x² + y²] and, for
+        Also returns the obstacle matrix OA (B, k, 3) = [-2x, -2y, x² + y²]; for
         obstacles within the clearance of an end point (no interior change can clear
         them), a (B, k) penalty the repair adds to their distances, or None.
         """
@@ -255,13 +265,52 @@ class BezierPlanner(Planner):
         return ctrl, order, dd, OA, ignored
 
     # ------------------------------------------------------------------ API
-    def _plan_arrays(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray) -> PathBatch:
+    def joint_key(self) -> tuple | None:
+        """Bézier planners whose configs differ only in λ plan in one vectorised call."""
+        fields = dataclasses.asdict(self.config)
+        fields.pop("lam", None)
+        return ("bezier-family", *sorted(fields.items()))
+
+    @classmethod
+    def _plan_joint(cls, parts: list) -> list[PathBatch]:
+        """Plan several (planner, starts, goals, obstacles) requests with equal joint keys
+        (and obstacle counts) in one call; one PathBatch per request."""
+        first = parts[0][0]
+        starts = np.concatenate([p[1] for p in parts])
+        goals = np.concatenate([p[2] for p in parts])
+        obs = np.concatenate([p[3] for p in parts])
+        lams = tuple(dict.fromkeys(p[0].config.lam_value for p in parts))
+        index = {lam: i for i, lam in enumerate(lams)}
+        lam_rows = np.concatenate(
+            [np.full(len(p[1]), index[p[0].config.lam_value], dtype=np.intp) for p in parts]
+        )
+        batch = first._plan_arrays(starts, goals, obs, (lams, lam_rows))
+        out, row = [], 0
+        for planner, s, _, _ in parts:
+            out.append(
+                batch.rows(row, row + len(s), lam=planner.config.lam_value, planner=planner.name)
+            )
+            row += len(s)
+        return out
+
+    def _plan_arrays(
+        self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray, lams=None
+    ) -> PathBatch:
+        """lams: None (this planner's λ) or (λ values, (B,) index of each robot's λ)."""
         cfg = self.config
         m = cfg.num_points
         B, k = starts.shape[0], obs.shape[1]
         ctrl, order, dd, OA, ignored = self._polygon(starts, goals, obs)
         N = ctrl.shape[2]
-        V, VT, DT = _stacks(cfg.lam_value, m, N)
+        if lams is None or len(lams[0]) == 1:
+            lam = cfg.lam_value if lams is None else lams[0][0]
+            V, VT, DT = _stacks(lam, m, N)
+        else:
+            # one stack per λ: gather [robot's λ, robot's order]
+            lam = None
+            Vj, VTj, DTj = _joint_stacks(lams[0], m, N)
+            li = lams[1]
+            V, VT, DT = _Rows(Vj, li), _Rows(VTj, li), _Rows(DTj, li)
         rows, r2, col, col2, flat_km, rowk, rowm, row3m = _indices(B, N, m, k)
         R2 = cfg.clearance**2
         zl = dd == 0.0
@@ -406,9 +455,21 @@ class BezierPlanner(Planner):
             control_points=ctrl[:, :2].transpose(0, 2, 1),
             order=order,
             clearance=cfg.clearance,
-            lam=cfg.lam_value,
+            lam=lam,
             planner=self.name,
         )
+
+
+class _Rows:
+    """A joint stack indexed by order alone: ``rows[order]`` is ``stack[λ index, order]``."""
+
+    __slots__ = ("stack", "li")
+
+    def __init__(self, stack: np.ndarray, li: np.ndarray) -> None:
+        self.stack, self.li = stack, li
+
+    def __getitem__(self, order: np.ndarray) -> np.ndarray:
+        return self.stack[self.li, order]
 
 
 class BezierLikePlanner(BezierPlanner):

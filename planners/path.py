@@ -99,6 +99,12 @@ def path_from_points(
     )
 
 
+_ROW_FIELDS = (
+    "points", "s", "curvature", "heading", "goal", "clear", "repaired", "min_clearance",
+    "control_points", "order", "count",
+)  # fmt: skip
+
+
 class PathBatch(Sequence):
     """B paths stored as stacked arrays; indexing gives a :class:`Path`.
 
@@ -127,6 +133,16 @@ class PathBatch(Sequence):
 
     def __len__(self) -> int:
         return self.points.shape[0]
+
+    def rows(self, start: int, stop: int, **override) -> PathBatch:
+        """Robots start..stop-1 as a PathBatch (views, no copies); override e.g. ``planner``."""
+        arrays = {}
+        for key in _ROW_FIELDS:
+            value = getattr(self, key)
+            arrays[key] = None if value is None else value[start:stop]
+        arrays.update(clearance=self.clearance, lam=self.lam, planner=self.planner)
+        arrays.update(override)
+        return PathBatch(**arrays)
 
     @property
     def length(self) -> np.ndarray:

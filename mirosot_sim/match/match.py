@@ -20,7 +20,7 @@ from mirosot_sim.match.stats import StatsKeeper
 from mirosot_sim.physics import World
 from mirosot_sim.referee import Referee
 from mirosot_sim.state import TEAMS, WorldState
-from mirosot_sim.team import Team, drive
+from mirosot_sim.team import Team, drive, plan_teams
 
 ProgressFn = Callable[[float, float], None]  # (sim seconds, wall seconds)
 
@@ -115,7 +115,12 @@ class Match:
         robots, ball = self._observe(before)
         nb = world.team_sizes["blue"]
         split = {"blue": (robots[:nb], robots[nb:]), "yellow": (robots[nb:], robots[:nb])}
-        plans = [self.teams[t].plan(*split[t], ball, ref.sides[t]) for t in TEAMS]
+        teams = [self.teams[t] for t in TEAMS]
+        plans = [
+            team.prepare(*split[t], ball, ref.sides[t])
+            for t, team in zip(TEAMS, teams, strict=True)
+        ]
+        plan_teams(teams, plans)  # both teams' robots in as few planner calls as possible
         wheels = drive(self.controller, plans, world.control_dt)
         world.set_all_wheel_speeds(np.concatenate(wheels))
         world.step(1)

@@ -2,7 +2,7 @@
 
 from mirosot_sim.team.roles import Role, RoleKeeper, layout
 from mirosot_sim.team.tactics import Tactics
-from mirosot_sim.team.team import PlannerClock, Team, TeamPlan, drive, planner_names
+from mirosot_sim.team.team import PlannerClock, Team, TeamPlan, drive, plan_teams, planner_names
 
 __all__ = [
     "PlannerClock",
@@ -13,5 +13,6 @@ __all__ = [
     "TeamPlan",
     "drive",
     "layout",
+    "plan_teams",
     "planner_names",
 ]

@@ -13,7 +13,7 @@ from mirosot_sim.physics.drive import RobotSpec
 from mirosot_sim.pitch import Pitch
 from mirosot_sim.team.roles import Role, RoleKeeper, time_to_ball
 from mirosot_sim.team.tactics import Tactics
-from planners import WheelSpeedController, get_planner, list_planners
+from planners import WheelSpeedController, get_planner, list_planners, plan_together
 
 
 @dataclass
@@ -35,6 +35,8 @@ class TeamPlan:
     roles: list[Role]
     goals: np.ndarray  # (n, 3) target poses
     batches: list = field(default_factory=list)  # (paths, robot indices or None for all)
+    # what is to be planned: (planner, robot indices or None, starts, goals, obstacles)
+    requests: list = field(default_factory=list)
     starts: np.ndarray | None = None  # (n, 4) [x, y, θ, forward speed] as planned from
     arrive: np.ndarray | None = None  # (n,) arrival speeds, m/s
 
@@ -160,9 +162,9 @@ class Team:
             self._other_rows[total] = rows
         return rows
 
-    def plan(self, own: np.ndarray, others: np.ndarray, ball: np.ndarray, side: int) -> TeamPlan:
-        """Roles, targets and every robot's path from the observed (n, 6) own robots,
-        (m, 6) other robots and the ball [x, y, vx, vy]."""
+    def prepare(self, own: np.ndarray, others: np.ndarray, ball: np.ndarray, side: int) -> TeamPlan:
+        """Roles, targets and the planning requests (not yet planned) from the observed
+        (n, 6) own robots, (m, 6) other robots and the ball [x, y, vx, vy]."""
         n = self.n
         if n == 0:
             plan = TeamPlan(
@@ -189,19 +191,20 @@ class Team:
             # penalty); the keeper is given the same posts far off the pitch
             posts = self._area_posts[side]
             obstacles = np.concatenate([obstacles, posts], axis=1)
-        batches = []
+        requests = []
         for planner, idx in self._groups.values():
-            whole = len(idx) == n  # one planner for the whole team: no gathers
-            t0 = time.perf_counter()
-            if whole:
-                batch = planner.plan_batch(starts, goals, obstacles)
+            if len(idx) == n:  # one planner for the whole team: no gathers
+                requests.append((planner, None, starts, goals, obstacles))
             else:
-                batch = planner.plan_batch(starts[idx], goals[idx], obstacles[idx])
-            self.clock.seconds += time.perf_counter() - t0
-            self.clock.replans += len(idx)
-            batches.append((batch, None if whole else idx))
-        plan = TeamPlan(roles=roles, goals=goals, batches=batches, starts=starts, arrive=arrive)
+                requests.append((planner, idx, starts[idx], goals[idx], obstacles[idx]))
+        plan = TeamPlan(roles=roles, goals=goals, starts=starts, arrive=arrive, requests=requests)
         self.last = plan
+        return plan
+
+    def plan(self, own: np.ndarray, others: np.ndarray, ball: np.ndarray, side: int) -> TeamPlan:
+        """:meth:`prepare`, then every robot's path (see :func:`plan_teams`)."""
+        plan = self.prepare(own, others, ball, side)
+        plan_teams([self], [plan])
         return plan
 
     def act(
@@ -211,6 +214,28 @@ class Team:
         if self.n == 0:
             return np.zeros((0, 2))
         return drive(self.controller, [self.plan(own, others, ball, side)], dt)[0]
+
+
+def plan_teams(teams: Sequence[Team], plans: Sequence[TeamPlan]) -> None:
+    """Plan every prepared request of every team, in as few planner calls as possible
+    (:func:`planners.plan_together`); fills each plan's ``batches`` and charges each team's
+    clock its robots' share of the time."""
+    owners, requests = [], []
+    for t, plan in enumerate(plans):
+        for planner, idx, starts, goals, obstacles in plan.requests:
+            owners.append((t, idx))
+            requests.append((planner, starts, goals, obstacles))
+    if not requests:
+        return
+    t0 = time.perf_counter()
+    batches = plan_together(requests)
+    elapsed = time.perf_counter() - t0
+    total = sum(len(r[1]) for r in requests)
+    for (t, idx), batch in zip(owners, batches, strict=True):
+        plans[t].batches.append((batch, idx))
+        clock = teams[t].clock
+        clock.seconds += elapsed * len(batch) / total
+        clock.replans += len(batch)
 
 
 def drive(controller: WheelSpeedController, plans: Sequence[TeamPlan], dt: float) -> list:
