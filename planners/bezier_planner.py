@@ -267,9 +267,12 @@ class BezierPlanner(Planner):
     # ------------------------------------------------------------------ API
     def joint_key(self) -> tuple | None:
         """Bézier planners whose configs differ only in λ plan in one vectorised call."""
-        fields = dataclasses.asdict(self.config)
-        fields.pop("lam", None)
-        return ("bezier-family", *sorted(fields.items()))
+        key = self.__dict__.get("_joint_key")
+        if key is None:  # the config is frozen: build the key once
+            fields = dataclasses.asdict(self.config)
+            fields.pop("lam", None)
+            key = self.__dict__["_joint_key"] = ("bezier-family", *sorted(fields.items()))
+        return key
 
     @classmethod
     def _plan_joint(cls, parts: list) -> list[PathBatch]:

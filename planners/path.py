@@ -130,6 +130,8 @@ class PathBatch(Sequence):
         self.clearance: float = arrays["clearance"]
         self.lam: float | None = arrays.get("lam")
         self.planner: str = arrays["planner"]
+        # (batch, start, stop) when this batch is rows of another (see ``rows``)
+        self.parent: tuple | None = None
 
     def __len__(self) -> int:
         return self.points.shape[0]
@@ -142,7 +144,9 @@ class PathBatch(Sequence):
             arrays[key] = None if value is None else value[start:stop]
         arrays.update(clearance=self.clearance, lam=self.lam, planner=self.planner)
         arrays.update(override)
-        return PathBatch(**arrays)
+        part = PathBatch(**arrays)
+        part.parent = (self, start, stop)
+        return part
 
     @property
     def length(self) -> np.ndarray:

@@ -280,6 +280,9 @@ class _Stacked:
     """Several path batches as one, padded to the longest by repeating each path's end."""
 
     def __init__(self, batches: Sequence) -> None:
+        whole = _whole_parent(batches)
+        if whole is not None:  # the rows of one planner call, in order: nothing to stack
+            batches = [whole]
         if len(batches) == 1 and hasattr(batches[0], "points"):
             b = batches[0]
             self.points, self.s, self.curvature = b.points, b.s, b.curvature
@@ -299,6 +302,20 @@ class _Stacked:
             cols.append(np.concatenate(rows))
         self.points, self.s, self.curvature, self.heading = cols
         self.goal = np.concatenate([a[4] for a in stacked])
+
+
+def _whole_parent(batches: Sequence):
+    """The batch that ``batches`` are consecutive rows of, covering it all, else None."""
+    parent = getattr(batches[0], "parent", None)
+    if parent is None:
+        return None
+    row = 0
+    for b in batches:
+        p = getattr(b, "parent", None)
+        if p is None or p[0] is not parent[0] or p[1] != row:
+            return None
+        row = p[2]
+    return parent[0] if row == len(parent[0]) else None
 
 
 def _arrays(batch) -> tuple[np.ndarray, ...]:
