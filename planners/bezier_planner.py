@@ -370,6 +370,9 @@ class BezierPlanner(Planner):
             G = W @ W.transpose(0, 2, 1)  # (B, 2, 2) Gram matrix of the two constraints
             g11 = G[:, 0, 0]
             push = viol & (g11 > _MIN_WEIGHT2)
+            ins = viol & ~push & ~inserted if cfg.max_inserted else push & False
+            if not (push.any() or ins.any()):
+                break  # nothing left that a pass could change (e.g. an obstacle at the goal)
             # Least-norm displacement moving the worst sample out to the target and the
             # second one (if nearly violated) to the target or not at all, to first order:
             # a 2 x 2 Gram system solved in closed form.
@@ -393,22 +396,20 @@ class BezierPlanner(Planner):
             big = np.abs(delta).reshape(B, -1).max(1)
             delta *= np.minimum(1.0, 8.0 * tgt / np.maximum(big, 1e-300))[:, None, None]
             ctrl[:, :2] += delta
-            if cfg.max_inserted:
-                ins = viol & ~push & ~inserted
-                if ins.any():
-                    inserted = inserted | ins
-                    # One offset point beyond the worst obstacle, on the path's side, between
-                    # the control points around its closest sample (a precomputed shuffle).
-                    pos = np.floor(iw[:, 0] * (1.0 / (m - 1)) * order).astype(np.intp) + 1
-                    pos = np.minimum(np.maximum(pos, 2), order + 1 - last_fixed)
-                    pos = np.where(ins, pos, N - 1)  # N - 1 is padding for the others
-                    qx = np.where(ins, oj[:, 0, 0] + 2.0 * tgt * ux[:, 0], goals[:, 0])
-                    qy = np.where(ins, oj[:, 0, 1] + 2.0 * tgt * uy[:, 0], goals[:, 1])
-                    ctrl = np.take_along_axis(ctrl, (col - (col > pos[:, None]))[:, None], 2)
-                    ctrl[rows, 0, pos] = qx
-                    ctrl[rows, 1, pos] = qy
-                    order = order + ins
-                    movable = col2 & (col <= (order - last_fixed)[:, None])
+            if cfg.max_inserted and ins.any():
+                inserted = inserted | ins
+                # One offset point beyond the worst obstacle, on the path's side, between
+                # the control points around its closest sample (a precomputed shuffle).
+                pos = np.floor(iw[:, 0] * (1.0 / (m - 1)) * order).astype(np.intp) + 1
+                pos = np.minimum(np.maximum(pos, 2), order + 1 - last_fixed)
+                pos = np.where(ins, pos, N - 1)  # N - 1 is padding for the others
+                qx = np.where(ins, oj[:, 0, 0] + 2.0 * tgt * ux[:, 0], goals[:, 0])
+                qy = np.where(ins, oj[:, 0, 1] + 2.0 * tgt * uy[:, 0], goals[:, 1])
+                ctrl = np.take_along_axis(ctrl, (col - (col > pos[:, None]))[:, None], 2)
+                ctrl[rows, 0, pos] = qx
+                ctrl[rows, 1, pos] = qy
+                order = order + ins
+                movable = col2 & (col <= (order - last_fixed)[:, None])
             pts = ctrl @ VT[order]
             if any_zl:
                 pts[zl, :2] = starts[zl, :2, None]

@@ -14,7 +14,7 @@ import time
 
 import numpy as np
 
-from planners import WheelSpeedController, get_planner, list_planners
+from planners import WheelSpeedController, get_planner, list_planners, plan_together
 from planners.scenes import random_scene
 
 
@@ -88,6 +88,20 @@ def main() -> None:
             ctrl.command_batch(paths, st[:, :3], st[:, 3], np.zeros(10), 1 / 60)
 
         rows.append((name, best_of(single, reps), best_of(frame, reps)))
+    # What a match does: both teams (5 bezier_like + 5 bezier) planned in one joint call
+    # (planning only; the controller's share is the same either way).
+    like, classic = get_planner("bezier_like"), get_planner("bezier")
+
+    def joint():
+        st, gl, obs = pick()
+        plan_together([(like, st[:5], gl[:5], obs[:5]), (classic, st[5:], gl[5:], obs[5:])])
+
+    def apart():
+        st, gl, obs = pick()
+        like.plan_batch(st[:5], gl[:5], obs[:5])
+        classic.plan_batch(st[5:], gl[5:], obs[5:])
+
+    t_joint, t_apart = best_of(joint, args.repeats), best_of(apart, args.repeats)
     straight = dict((n, s) for n, s, _ in rows)["straight"]
     print(
         f"{'planner':12s} {'single µs':>10s} {'replans/s':>10s} {'frame10 µs':>11s} "
@@ -100,6 +114,10 @@ def main() -> None:
             f"{name:12s} {s_us:10.1f} {1e6 / s_us:10.0f} {f_us:11.1f} "
             f"{s_us / straight:10.2f} {s_us / bare:10.1f} {rt:17.1f}x"
         )
+    print(
+        f"planning a match frame, 5 bezier_like + 5 bezier: one joint call {t_joint:.1f} µs, "
+        f"a call per team {t_apart:.1f} µs ({t_apart / t_joint:.2f}x)"
+    )
 
 
 if __name__ == "__main__":
