@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 import pytest
 
@@ -143,3 +145,35 @@ def test_uneven_and_empty_teams_play(blue, yellow):
     assert m.world.state().robots["blue"].shape == (blue, 6)
     if blue:
         assert r.stats["blue"]["distance_m"] > 0.0
+
+
+def test_planning_both_teams_in_one_call_drives_every_robot_as_planning_apart():
+    # Teams mixing planners: the Bézier groups of both teams share one planner call, the
+    # straight robot plans alone. Every robot must get the wheel set-points it would get
+    # if each team planned on its own.
+    from mirosot_sim.team import drive, plan_teams
+
+    blue, yellow = "bezier,bezier_like,straight,bezier_like,bezier", "bezier_like"
+    match = Match.from_config("middle", blue=blue, yellow=yellow, seed=3)
+    for _ in range(90):
+        match.step()
+    robots, ball = match._observe(match.world.state())
+    nb, sides = match.world.team_sizes["blue"], match.referee.sides
+    split = {"blue": (robots[:nb], robots[nb:]), "yellow": (robots[nb:], robots[:nb])}
+    teams = [match.teams["blue"], match.teams["yellow"]]
+
+    def wheels(joint: bool) -> np.ndarray:
+        for t in teams:  # the same role memory for both runs
+            t.roles = copy.deepcopy(roles[t.name])
+        plans = [t.prepare(*split[t.name], ball, sides[t.name]) for t in teams]
+        if joint:
+            plan_teams(teams, plans)
+        else:
+            for t, p in zip(teams, plans, strict=True):
+                plan_teams([t], [p])
+        return np.concatenate(drive(match.controller, plans, match.world.control_dt))
+
+    roles = {t.name: copy.deepcopy(t.roles) for t in teams}
+    joint, apart = wheels(True), wheels(False)
+    assert joint.shape == (10, 2) and np.abs(joint).max() > 0
+    np.testing.assert_array_equal(joint, apart)
