@@ -23,9 +23,11 @@ longest polyline segment. ``min_clearance`` is that lower bound (tight to h²/8d
 millimetre here), so it is never optimistic about the polyline the controller tracks.
 
 Everything is batched over robots with fixed-shape arrays: padded control polygons
-(B, N, 3) whose third column is 1 (the basis sums to 1, so one matmul against
-[-2x; -2y; x² + y²] of the obstacles gives all squared distances), per-robot curve
-orders gathered from a cached basis stack, and masks instead of per-robot loops.
+(B, 3, N) with coordinates as rows and a third row of ones (the basis sums to 1, so one
+matmul of [-2x, -2y, x² + y²] of the obstacles with the samples gives all squared
+distances, reduced along contiguous rows), per-robot curve orders (and, planning
+jointly, per-robot λ) gathered from cached basis stacks, and masks instead of per-robot
+loops.
 """
 
 from __future__ import annotations
@@ -314,7 +316,7 @@ class BezierPlanner(Planner):
             Vj, VTj, DTj = _joint_stacks(lams[0], m, N)
             li = lams[1]
             V, VT, DT = _Rows(Vj, li), _Rows(VTj, li), _Rows(DTj, li)
-        rows, r2, col, col2, flat_km, rowk, rowm, row3m = _indices(B, N, m, k)
+        rows, _, col, col2, flat_km, rowk, rowm, row3m = _indices(B, N, m, k)
         R2 = cfg.clearance**2
         zl = dd == 0.0
         any_zl = bool(zl.any())
