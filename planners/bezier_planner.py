@@ -37,6 +37,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from . import _accel
 from .base import ClearanceConfig, Planner
 from .bezier import bernstein_like_derivatives, check_lambda
 from .path import PathBatch
@@ -141,6 +142,23 @@ def _joint_stacks(lams: tuple[float, ...], m: int, N: int) -> tuple[np.ndarray, 
     out = tuple(np.stack([st[i] for st in per_lam]) for i in range(3))
     for a in out:
         a.setflags(write=False)
+    return out
+
+
+@lru_cache(maxsize=16)
+def _kernel_stacks(lams: tuple[float, ...], m: int, N: int) -> tuple[np.ndarray, np.ndarray]:
+    """VT (L, N, N, m) and DT (L, N, N, 2m) of _stacks for each λ, for the compiled kernel."""
+    VT = np.stack([_stacks(lam, m, N)[1] for lam in lams])
+    DT = np.stack([_stacks(lam, m, N)[2] for lam in lams])
+    for a in (VT, DT):
+        a.setflags(write=False)
+    return VT, DT
+
+
+@lru_cache(maxsize=8)
+def _zeros_intp(B: int) -> np.ndarray:
+    out = np.zeros(B, dtype=np.intp)
+    out.setflags(write=False)
     return out
 
 
@@ -302,6 +320,61 @@ class BezierPlanner(Planner):
         self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray, lams=None
     ) -> PathBatch:
         """lams: None (this planner's λ) or (λ values, (B,) index of each robot's λ)."""
+        if _accel.enabled():
+            return self._plan_compiled(starts, goals, obs, lams)
+        return self._plan_numpy(starts, goals, obs, lams)
+
+    def _plan_compiled(
+        self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray, lams=None
+    ) -> PathBatch:
+        """_plan_numpy's algorithm compiled (``bezier_kernel``), robot by robot."""
+        from . import bezier_kernel
+
+        cfg = self.config
+        m = cfg.num_points
+        B, k = starts.shape[0], obs.shape[1]
+        K = min(cfg.max_obstacles, k)
+        N = 3 + int(cfg.use_goal_heading) + K + (cfg.max_inserted if cfg.repair else 0)
+        if lams is None:
+            lam = cfg.lam_value
+            lam_key, lam_rows = (lam,), _zeros_intp(B)
+        else:
+            lam_key, lam_rows = lams
+            lam = lam_key[0] if len(lam_key) == 1 else None
+        VT, DT = _kernel_stacks(lam_key, m, N)
+        params = self.__dict__.get("_kernel_params")
+        if params is None:  # the config is frozen: build the vectors once
+            params = self.__dict__["_kernel_params"] = bezier_kernel.kernel_params(cfg)
+        points = np.empty((B, m, 2))
+        s, curv, heading = np.empty((B, m)), np.empty((B, m)), np.empty((B, m))
+        flags = np.empty((B, 2), dtype=bool)
+        dmin = np.empty(B)
+        ctrl = np.empty((B, N, 2))
+        order = np.empty(B, dtype=np.intp)
+        bezier_kernel.plan(
+            starts, goals, obs, lam_rows, VT, DT, *params,
+            points, s, curv, heading, flags, dmin, ctrl, order,
+        )  # fmt: skip
+        return PathBatch(
+            points=points,
+            s=s,
+            curvature=curv,
+            heading=heading,
+            goal=goals,
+            clear=flags[:, 0],
+            repaired=flags[:, 1],
+            min_clearance=dmin,
+            control_points=ctrl,
+            order=order,
+            clearance=cfg.clearance,
+            lam=lam,
+            planner=self.name,
+        )
+
+    def _plan_numpy(
+        self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray, lams=None
+    ) -> PathBatch:
+        """The reference: every robot at once, in fixed-shape numpy arrays."""
         cfg = self.config
         m = cfg.num_points
         B, k = starts.shape[0], obs.shape[1]

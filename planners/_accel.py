@@ -1,0 +1,30 @@
+"""Optional compiled kernels: numba when it is installed, the numpy code when it is not.
+
+The planners run on numpy alone (a team can take them to a robot that has nothing
+else); numba, a dependency of the simulator, compiles the per-robot loops of the hot
+planners so that a match's ten replans a frame cost microseconds instead of the ~100
+numpy calls each pass of the vectorised code makes. The numpy code stays the reference:
+tests check that both give the same paths. Set ``MIROSOT_NUMPY=1`` to use numpy even
+where numba is installed.
+"""
+
+from __future__ import annotations
+
+import os
+
+_enabled: bool | None = None
+
+
+def enabled() -> bool:
+    """True when the compiled kernels are used (numba importable, not switched off)."""
+    global _enabled
+    if _enabled is None:  # decided on first use: importing numba takes ~0.2 s
+        _enabled = False
+        if os.environ.get("MIROSOT_NUMPY", "") != "1":
+            try:
+                import numba  # noqa: F401
+            except ImportError:
+                pass
+            else:
+                _enabled = True
+    return _enabled
