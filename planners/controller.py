@@ -18,6 +18,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from . import _accel
 from .path import Path
 
 
@@ -190,6 +191,8 @@ class WheelSpeedController:
         check += sum(poses.ravel().tolist()) + sum(v.tolist())
         if not math.isfinite(check):
             return self._command_sanitised(paths, poses, v, arrival_speed, dt)
+        if _accel.enabled():
+            return self._command_compiled(pts, s, kap, goal, hd, poses, v, va2, dt)
         # Points as complex numbers: x and y in one array, one op for both.
         if pts.dtype != np.float64 or pts.strides[-1] != 8:
             pts = np.ascontiguousarray(pts, dtype=np.float64)
@@ -292,6 +295,25 @@ class WheelSpeedController:
         w_max = c.max_wheel_speed
         if not (max(flat) <= w_max and min(flat) >= -w_max and math.isfinite(sum(flat))):
             wheels = self._saturate(wheels)
+        return wheels
+
+    def _command_compiled(self, pts, s, kap, goal, hd, poses, v, va2, dt) -> np.ndarray:
+        """command_batch's arithmetic compiled (``controller_kernel``), robot by robot."""
+        from . import controller_kernel
+
+        B = s.shape[0]
+        params = self.__dict__.get("_kernel_params")
+        if params is None or params[0] is not self.config:
+            params = (self.config, controller_kernel.controller_params(self.config))
+            self._kernel_params = params
+        c = np.ascontiguousarray
+        va2 = np.full(B, va2) if isinstance(va2, float) else c(va2, dtype=np.float64)
+        wheels = np.empty((B, 2))
+        controller_kernel.command(
+            c(pts, dtype=np.float64), c(s, dtype=np.float64), c(kap, dtype=np.float64),
+            c(goal, dtype=np.float64), c(hd, dtype=np.float64), c(poses), c(v), va2,
+            float(dt), params[1], wheels,
+        )  # fmt: skip
         return wheels
 
     def _index_arrays(self, B: int, M: int) -> None:

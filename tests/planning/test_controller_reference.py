@@ -1,4 +1,5 @@
-"""The fast controller gives the commands of its straightforward formulation.
+"""The fast controller, compiled and in numpy, gives the commands of its straightforward
+formulation.
 
 ``reference_command`` is the controller as first written (wrap-angle arithmetic, np.where
 chains, a masked minimum over the path): the fast path must agree with it on random paths
@@ -8,9 +9,18 @@ from every planner, poses off and on the path, both driving directions and the g
 import numpy as np
 import pytest
 
-from planners import WheelSpeedController, get_planner
+from planners import WheelSpeedController, _accel, get_planner
 from planners.controller import ControllerConfig
 from planners.scenes import random_scene
+
+
+@pytest.fixture(autouse=True, params=["compiled", "numpy"])
+def backend(request, monkeypatch):
+    """Every test runs on the compiled controller (numba) and on the numpy code."""
+    if request.param == "compiled" and not _accel.enabled():
+        pytest.skip("numba is a dependency")
+    monkeypatch.setattr(_accel, "_enabled", request.param == "compiled")
+    return request.param
 
 
 def _wrap(a):
