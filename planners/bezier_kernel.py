@@ -3,7 +3,7 @@
 ``bezier_planner`` holds the reference, vectorised over robots with numpy, and its
 docstring explains the method; this module repeats it as loops over one robot's few
 control points, samples and obstacles, which numba compiles (imported only when
-:func:`planners._accel.enabled`). Each robot's repair stops as soon as its path is
+:func:`planners.accel.enabled`). Each robot's repair stops as soon as its path is
 clear, which is what the batched passes amount to for that robot. Distances are
 computed as (p - o)², not expanded, so results agree with the reference to rounding
 (tests check it), not bit for bit.

@@ -37,7 +37,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from . import _accel
+from . import accel
 from .base import ClearanceConfig, Planner
 from .bezier import bernstein_like_derivatives, check_lambda
 from .path import PathBatch
@@ -153,6 +153,15 @@ def _kernel_stacks(lams: tuple[float, ...], m: int, N: int) -> tuple[np.ndarray,
     for a in (VT, DT):
         a.setflags(write=False)
     return VT, DT
+
+
+@lru_cache(maxsize=64)
+def _lam_rows(parts: tuple[tuple[float, int], ...]) -> tuple[tuple[float, ...], np.ndarray]:
+    """For requests' (λ, robots): the distinct λ values and each robot's index among them."""
+    lams = tuple(dict.fromkeys(lam for lam, _ in parts))
+    rows = np.concatenate([np.full(n, lams.index(lam), dtype=np.intp) for lam, n in parts])
+    rows.setflags(write=False)
+    return lams, rows
 
 
 @lru_cache(maxsize=8)
@@ -302,12 +311,8 @@ class BezierPlanner(Planner):
         starts = np.concatenate([p[1] for p in parts])
         goals = np.concatenate([p[2] for p in parts])
         obs = np.concatenate([p[3] for p in parts])
-        lams = tuple(dict.fromkeys(p[0].config.lam_value for p in parts))
-        index = {lam: i for i, lam in enumerate(lams)}
-        lam_rows = np.concatenate(
-            [np.full(len(p[1]), index[p[0].config.lam_value], dtype=np.intp) for p in parts]
-        )
-        batch = first._plan_arrays(starts, goals, obs, (lams, lam_rows))
+        lams = _lam_rows(tuple((p[0].config.lam_value, len(p[1])) for p in parts))
+        batch = first._plan_arrays(starts, goals, obs, lams)
         out, row = [], 0
         for planner, s, _, _ in parts:
             out.append(
@@ -320,7 +325,7 @@ class BezierPlanner(Planner):
         self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray, lams=None
     ) -> PathBatch:
         """lams: None (this planner's λ) or (λ values, (B,) index of each robot's λ)."""
-        if _accel.enabled():
+        if accel.enabled():
             return self._plan_compiled(starts, goals, obs, lams)
         return self._plan_numpy(starts, goals, obs, lams)
 

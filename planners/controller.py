@@ -18,7 +18,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from . import _accel
+from . import accel
 from .path import Path
 
 
@@ -191,7 +191,7 @@ class WheelSpeedController:
         check += sum(poses.ravel().tolist()) + sum(v.tolist())
         if not math.isfinite(check):
             return self._command_sanitised(paths, poses, v, arrival_speed, dt)
-        if _accel.enabled():
+        if accel.enabled():
             return self._command_compiled(pts, s, kap, goal, hd, poses, v, va2, dt)
         # Points as complex numbers: x and y in one array, one op for both.
         if pts.dtype != np.float64 or pts.strides[-1] != 8:

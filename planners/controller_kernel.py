@@ -2,7 +2,7 @@
 
 ``controller.WheelSpeedController.command_batch`` holds the reference (vectorised numpy)
 and explains each step; this is the same computation as loops, imported only when
-:func:`planners._accel.enabled`. Inputs are already sanitised (finite) by the caller.
+:func:`planners.accel.enabled`. Inputs are already sanitised (finite) by the caller.
 """
 
 from __future__ import annotations

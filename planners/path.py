@@ -138,13 +138,12 @@ class PathBatch(Sequence):
 
     def rows(self, start: int, stop: int, **override) -> PathBatch:
         """Robots start..stop-1 as a PathBatch (views, no copies); override e.g. ``planner``."""
-        arrays = {}
+        part = PathBatch.__new__(PathBatch)  # every field set below; no per-field lookups
         for key in _ROW_FIELDS:
-            value = getattr(self, key)
-            arrays[key] = None if value is None else value[start:stop]
-        arrays.update(clearance=self.clearance, lam=self.lam, planner=self.planner)
-        arrays.update(override)
-        part = PathBatch(**arrays)
+            value = self.__dict__[key]
+            part.__dict__[key] = None if value is None else value[start:stop]
+        part.clearance, part.lam, part.planner = self.clearance, self.lam, self.planner
+        part.__dict__.update(override)
         part.parent = (self, start, stop)
         return part
 

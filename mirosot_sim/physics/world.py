@@ -5,6 +5,7 @@ from __future__ import annotations
 import copy
 import math
 import numbers
+import os
 import pickle
 from pathlib import Path
 
@@ -62,6 +63,9 @@ class World:
         self.dt = self.control_dt / phys.substeps
         self.ball_radius = league.ball.diameter_mm / 2000.0
         self._offset = {"blue": 0, "yellow": sizes["blue"]}
+        # Each substep's arithmetic compiled (physics.kernels) or in numpy (the reference);
+        # the same switch as the planners': MIROSOT_NUMPY=1 selects numpy.
+        self.compiled: bool = os.environ.get("MIROSOT_NUMPY", "") != "1"
         self._build()
         self.reset()
 
@@ -300,6 +304,29 @@ class World:
         self.t = self.frame * self.control_dt
 
     def _substeps(self, k: int) -> None:
+        if self.compiled:
+            self._substeps_compiled(k)
+        else:
+            self._substeps_numpy(k)
+
+    def _substeps_compiled(self, k: int) -> None:
+        """_substeps_numpy with each substep's arithmetic in one compiled call."""
+        from . import kernels
+
+        rims = np.empty((k, self.n_robots, 2))
+        kernels.motor_rims(
+            self._wheel, self._cmd, self._gain, self._limit, self.robot.wheel_radius, rims
+        )
+        space_step, read, write, dt = self.space.step, self._io.read, self._io.write, self.dt
+        fill, snap, vel = kernels.substep_velocities, self._snap, self._vel
+        ca, co, cv = self._col_angle, self._col_omega, self._col_vel
+        for j in range(k):
+            fill(snap, ca, co, cv, dt, rims[j], vel)
+            write()
+            space_step(dt)
+            read()
+
+    def _substeps_numpy(self, k: int) -> None:
         n, dt, io = self.n_robots, self.dt, self._io
         space_step, read, write = self.space.step, io.read, io.write
         vel, fvel = self._vel, self._floor_vel

@@ -9,7 +9,7 @@ from every planner, poses off and on the path, both driving directions and the g
 import numpy as np
 import pytest
 
-from planners import WheelSpeedController, _accel, get_planner
+from planners import WheelSpeedController, accel, get_planner
 from planners.controller import ControllerConfig
 from planners.scenes import random_scene
 
@@ -17,9 +17,9 @@ from planners.scenes import random_scene
 @pytest.fixture(autouse=True, params=["compiled", "numpy"])
 def backend(request, monkeypatch):
     """Every test runs on the compiled controller (numba) and on the numpy code."""
-    if request.param == "compiled" and not _accel.enabled():
+    if request.param == "compiled" and not accel.enabled():
         pytest.skip("numba is a dependency")
-    monkeypatch.setattr(_accel, "_enabled", request.param == "compiled")
+    monkeypatch.setattr(accel, "_enabled", request.param == "compiled")
     return request.param
 
 

@@ -12,10 +12,10 @@ import sys
 import numpy as np
 import pytest
 
-from planners import _accel, get_planner, plan_together
+from planners import accel, get_planner, plan_together
 from planners.scenes import random_scene
 
-pytestmark = pytest.mark.skipif(not _accel.enabled(), reason="numba is a dependency")
+pytestmark = pytest.mark.skipif(not accel.enabled(), reason="numba is a dependency")
 
 CONFIGS = [
     ("bezier", {}),
@@ -115,9 +115,9 @@ def test_planners_run_on_numpy_alone(block):
     code = (
         f"{block}\n"
         "import numpy as np, sys\n"
-        "from planners import _accel, get_planner\n"
+        "from planners import accel, get_planner\n"
         "p = get_planner('bezier_like').plan((0, 0, 0, 0), (1, 0.2, 0), [[0.5, 0.1]])\n"
-        "assert not _accel.enabled() and p.clear and p.repaired, p\n"
+        "assert not accel.enabled() and p.clear and p.repaired, p\n"
         "assert 'planners.bezier_kernel' not in sys.modules\n"
         "print(round(p.min_clearance, 9))\n"
     )
