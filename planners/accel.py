@@ -28,3 +28,12 @@ def enabled() -> bool:
             else:
                 _enabled = True
     return _enabled
+
+
+def describe() -> str:
+    """Which code runs, for benchmark and log lines."""
+    if not enabled():
+        return "numpy (MIROSOT_NUMPY=1 or numba missing)"
+    import numba
+
+    return f"compiled by numba {numba.__version__} (MIROSOT_NUMPY=1 for numpy)"

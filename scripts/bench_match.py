@@ -19,6 +19,7 @@ import numpy as np
 
 from mirosot_sim.match import Match
 from mirosot_sim.physics import World
+from planners import accel
 
 
 def main() -> None:
@@ -67,6 +68,7 @@ def main() -> None:
         f"yellow {plan_us['yellow']:.0f}"
     )
     print(f"  referee calls: {len(result.events)}")
+    print(f"  kernels: {accel.describe()}")
 
 
 if __name__ == "__main__":

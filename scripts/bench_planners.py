@@ -2,7 +2,8 @@
 
 Prints µs per single replan, µs per batched frame of 10 robots (planning + controller),
 and ratios against baselines measured in the same run (a bare numpy op, the straight
-planner). Goals: single Bézier replan < 100 µs; 10 robots batched < 300 µs per frame.
+planner, and for the Bézier planners their numpy reference when the compiled kernels are
+on). Goals: single Bézier replan < 100 µs; 10 robots batched < 300 µs per frame.
 
     python scripts/bench_planners.py [--repeats 300]
 """
@@ -14,7 +15,7 @@ import time
 
 import numpy as np
 
-from planners import WheelSpeedController, get_planner, list_planners, plan_together
+from planners import WheelSpeedController, accel, get_planner, list_planners, plan_together
 from planners.scenes import random_scene
 
 
@@ -60,6 +61,7 @@ def main() -> None:
         print(prof.output_text(unicode=True, color=False))
         return
 
+    print(f"kernels: {accel.describe()}")
     a = np.random.default_rng(1).normal(size=(10, 48, 2))
     bare = best_of(lambda: a @ np.eye(2), args.repeats)
     print(f"baseline: one small numpy matmul = {bare:.2f} µs")
@@ -72,7 +74,12 @@ def main() -> None:
         paths, st = planned[next(turn) % len(planned)]
         ctrl.command_batch(paths, st[:, :3], st[:, 3], zeros, 1 / 60)
 
-    print(f"controller: command_batch, 10 robots x 48 samples = {best_of(command, 3000):.1f} µs")
+    line = f"controller: command_batch, 10 robots x 48 samples = {best_of(command, 3000):.1f} µs"
+    if accel.enabled():
+        accel._enabled = False
+        line += f" (numpy: {best_of(command, 3000):.1f} µs)"
+        accel._enabled = True
+    print(line)
     rows = []
     for name in list_planners():
         p = get_planner(name)
@@ -88,6 +95,11 @@ def main() -> None:
             ctrl.command_batch(paths, st[:, :3], st[:, 3], np.zeros(10), 1 / 60)
 
         rows.append((name, best_of(single, reps), best_of(frame, reps)))
+        if accel.enabled() and name in ("bezier", "bezier_like"):
+            # the numpy reference on the same scenes: what compiling buys
+            accel._enabled = False
+            rows.append((f"{name} numpy", best_of(single, reps), best_of(frame, reps)))
+            accel._enabled = True
     # What a match does: both teams (5 bezier_like + 5 bezier) planned in one joint call
     # (planning only; the controller's share is the same either way).
     like, classic = get_planner("bezier_like"), get_planner("bezier")
@@ -104,14 +116,14 @@ def main() -> None:
     t_joint, t_apart = best_of(joint, args.repeats), best_of(apart, args.repeats)
     straight = dict((n, s) for n, s, _ in rows)["straight"]
     print(
-        f"{'planner':12s} {'single µs':>10s} {'replans/s':>10s} {'frame10 µs':>11s} "
+        f"{'planner':17s} {'single µs':>10s} {'replans/s':>10s} {'frame10 µs':>11s} "
         f"{'x straight':>10s} {'x numpy op':>10s} {'planning-only x RT':>18s}"
     )
     for name, s_us, f_us in rows:
         # an upper bound: the real-time factor if planning were a match's only cost
         rt = (1e6 / 60) / f_us
         print(
-            f"{name:12s} {s_us:10.1f} {1e6 / s_us:10.0f} {f_us:11.1f} "
+            f"{name:17s} {s_us:10.1f} {1e6 / s_us:10.0f} {f_us:11.1f} "
             f"{s_us / straight:10.2f} {s_us / bare:10.1f} {rt:17.1f}x"
         )
     print(

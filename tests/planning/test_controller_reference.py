@@ -18,7 +18,7 @@ from planners.scenes import random_scene
 def backend(request, monkeypatch):
     """Every test runs on the compiled controller (numba) and on the numpy code."""
     if request.param == "compiled" and not accel.enabled():
-        pytest.skip("numba is a dependency")
+        pytest.skip("compiled kernels are off (MIROSOT_NUMPY=1 or no numba)")
     monkeypatch.setattr(accel, "_enabled", request.param == "compiled")
     return request.param
 

@@ -15,7 +15,9 @@ import pytest
 from planners import accel, get_planner, plan_together
 from planners.scenes import random_scene
 
-pytestmark = pytest.mark.skipif(not accel.enabled(), reason="numba is a dependency")
+pytestmark = pytest.mark.skipif(
+    not accel.enabled(), reason="compiled kernels are off (MIROSOT_NUMPY=1 or no numba)"
+)
 
 CONFIGS = [
     ("bezier", {}),
