@@ -37,3 +37,19 @@ def describe() -> str:
     import numba
 
     return f"compiled by numba {numba.__version__} (MIROSOT_NUMPY=1 for numpy)"
+
+
+def warm_up() -> None:
+    """Compile the kernels now (or load them from numba's on-disk cache), so that no
+    timed call pays for it: a fresh install compiles for a few seconds, once."""
+    if not enabled():
+        return
+    import numpy as np
+
+    from .controller import WheelSpeedController
+    from .registry import get_planner
+
+    path = get_planner("bezier").plan_batch(
+        np.zeros((1, 4)), np.array([[1.0, 0.0, 0.0]]), np.array([[[0.5, 0.02]]])
+    )
+    WheelSpeedController().command_batch(path, np.zeros((1, 3)), np.zeros(1), np.zeros(1))

@@ -350,6 +350,10 @@ class BezierPlanner(Planner):
         params = self.__dict__.get("_kernel_params")
         if params is None:  # the config is frozen: build the vectors once
             params = self.__dict__["_kernel_params"] = bezier_kernel.kernel_params(cfg)
+        # one compiled signature: contiguous inputs (a broadcast or sliced array would
+        # make numba compile the kernel again for its layout)
+        c = np.ascontiguousarray
+        starts, goals, obs = c(starts), c(goals), c(obs)
         points = np.empty((B, m, 2))
         s, curv, heading = np.empty((B, m)), np.empty((B, m)), np.empty((B, m))
         flags = np.empty((B, 2), dtype=bool)

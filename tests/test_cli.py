@@ -88,3 +88,18 @@ def test_help_explains_each_command():
     assert r.returncode == 0
     for word in ("--league", "--blue", "--yellow", "--seconds", "--seed", "--json", "univector"):
         assert word in r.stdout
+
+
+def test_a_slow_start_says_why_on_stderr():
+    import io
+    import time
+
+    from mirosot_sim.cli.progress import note_if_slow
+
+    slow, quick = io.StringIO(), io.StringIO()
+    with note_if_slow("compiling", after=0.05, stream=slow):
+        time.sleep(0.5)
+    with note_if_slow("compiling", after=30.0, stream=quick):
+        pass
+    time.sleep(0.1)  # a cancelled note must stay silent
+    assert slow.getvalue() == "compiling\n" and quick.getvalue() == ""

@@ -7,7 +7,7 @@ import json
 import math
 from collections import Counter
 
-from mirosot_sim.cli.progress import Progress
+from mirosot_sim.cli.progress import COMPILING, Progress, note_if_slow
 from mirosot_sim.cli.table import format_table
 from mirosot_sim.match import Match, MatchResult
 from mirosot_sim.state import TEAMS
@@ -50,7 +50,8 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError(f"--seconds must be a finite number >= 0, got {args.seconds}")
     if args.seed < 0:
         raise ValueError(f"--seed must be >= 0, got {args.seed}")
-    match = Match.from_config(args.league, blue=args.blue, yellow=args.yellow, seed=args.seed)
+    with note_if_slow(COMPILING):
+        match = Match.from_config(args.league, blue=args.blue, yellow=args.yellow, seed=args.seed)
     rules = match.world.league.rules
     total = rules.half_seconds * rules.halves if args.seconds is None else args.seconds
     total = min(total, rules.half_seconds * rules.halves)

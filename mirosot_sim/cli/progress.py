@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+import contextlib
 import sys
+import threading
 import time
 from typing import TextIO
+
+COMPILING = "mirosot: compiling the planner and physics kernels (once after an install; cached)..."
 
 
 class Progress:
@@ -34,3 +38,17 @@ class Progress:
         if self.enabled:
             self.stream.write("\n")
             self.stream.flush()
+
+
+@contextlib.contextmanager
+def note_if_slow(message: str, after: float = 1.0, stream: TextIO | None = None):
+    """Print ``message`` on stderr if the block is still running after ``after`` seconds
+    (e.g. numba compiling the kernels on the first run after an install)."""
+    out = stream or sys.stderr
+    timer = threading.Timer(after, lambda: print(message, file=out, flush=True))
+    timer.daemon = True
+    timer.start()
+    try:
+        yield
+    finally:
+        timer.cancel()

@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 
-from mirosot_sim.cli.progress import Progress
+from mirosot_sim.cli.progress import COMPILING, Progress, note_if_slow
 from mirosot_sim.cli.table import format_table
 from mirosot_sim.physics import World
 from mirosot_sim.state import TEAMS
@@ -31,7 +31,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     if not 0 <= args.seconds <= 86_400:
         raise ValueError(f"--seconds must be between 0 and 86400, got {args.seconds}")
-    world = World.from_config(args.league)
+    with note_if_slow(COMPILING):
+        world = World.from_config(args.league)
     world.reset(seed=args.seed)
     rng = world.np_random
     angle = rng.uniform(-np.pi, np.pi)

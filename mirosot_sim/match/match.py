@@ -21,6 +21,7 @@ from mirosot_sim.physics import World
 from mirosot_sim.referee import Referee
 from mirosot_sim.state import TEAMS, WorldState
 from mirosot_sim.team import Team, drive, plan_teams
+from planners import accel
 
 ProgressFn = Callable[[float, float], None]  # (sim seconds, wall seconds)
 
@@ -71,6 +72,7 @@ class Match:
         self.noise_th = math.radians(lg.match.vision_noise_deg)
         self.wall_seconds = 0.0
         self.referee.start()
+        accel.warm_up()  # compiling is not play: keep it out of the clocks
 
     @classmethod
     def from_config(

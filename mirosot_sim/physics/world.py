@@ -169,6 +169,21 @@ class World:
         self._floor_vel = self._vel[1 + n : 1 + 3 * n].reshape(n, 2, 2)  # [robot, wheel, xy]
         self._cs = np.zeros((n, 2))
         self._gain, self._limit = motor_gain(self.robot, self.dt)
+        if self.compiled:
+            self._warm_up()
+
+    def _warm_up(self) -> None:
+        """Compile the substep kernels (or load them from numba's cache) now, on the real
+        buffers' types, so that the first timed step does not pay for it. Writes only the
+        velocity buffer, which every substep refills before writing it to the bodies."""
+        from . import kernels
+
+        rims = np.zeros((1, self.n_robots, 2))
+        kernels.motor_rims(self._wheel.copy(), self._cmd.copy(), 0.0, 0.0, 1.0, rims)
+        kernels.substep_velocities(
+            self._snap, self._col_angle, self._col_omega, self._col_vel, self.dt, rims[0],
+            self._vel,
+        )  # fmt: skip
 
     def _refresh(self) -> None:
         """Re-read every body's state into ``self._snap``."""
