@@ -264,7 +264,7 @@ class BezierPlanner(Planner):
             proj = relx * ccx + rely * ccy
             lat = np.abs(relx * ccy - rely * ccx)
             on_way = (proj > 0) & (proj < dd[:, None]) & (lat < cfg.corridor * dist[:, None])
-            if k > K and (on_way.sum(1) > K).any():
+            if 0 < K < k and (on_way.sum(1) > K).any():
                 # keep the K closest to the chord
                 key = np.where(on_way, lat, np.inf)
                 on_way &= key <= np.sort(key, axis=1)[:, K - 1 : K]

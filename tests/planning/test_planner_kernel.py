@@ -26,6 +26,7 @@ CONFIGS = [
     ("bezier", {"use_goal_heading": False, "allow_reverse": False}),
     ("bezier_like", {"max_inserted": 0, "max_repair_iters": 6}),
     ("bezier", {"repair": False, "num_points": 17}),
+    ("bezier", {"max_obstacles": 0}),  # the obstacles only repaired around
 ]
 
 
