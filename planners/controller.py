@@ -14,12 +14,11 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Sequence
 
 import numpy as np
 
 from . import accel
-from .path import Path
+from .path import Path, stack_paths
 
 
 @dataclasses.dataclass(frozen=True)
@@ -64,38 +63,6 @@ def _per_robot(x, B: int) -> np.ndarray:
 def _finite(x: np.ndarray) -> np.ndarray:
     """np.nan_to_num(x), with a fast path when everything is already finite."""
     return x if np.isfinite(x).all() else np.nan_to_num(x)
-
-
-def _stack_paths(paths) -> tuple[np.ndarray, ...]:
-    """(points (B, M, 2), s (B, M), κ (B, M), goal (B, 3), heading (B, M)) padded by the end."""
-    pts = getattr(paths, "points", None)
-    if pts is not None and (pts.ndim if isinstance(pts, np.ndarray) else np.ndim(pts)) == 3:
-        return pts, paths.s, paths.curvature, paths.goal, paths.heading
-    seq: Sequence[Path] = paths if isinstance(paths, list | tuple) else list(paths)
-    if len(seq) == 1:  # one path: nothing to pad
-        p = seq[0]
-        return (
-            p.points[None],
-            p.s[None],
-            p.curvature[None],
-            np.asarray(p.goal, dtype=np.float64).reshape(1, 3),
-            p.heading[None],
-        )
-    M = max(p.points.shape[0] for p in seq)
-    B = len(seq)
-    pts = np.empty((B, M, 2))
-    s = np.empty((B, M))
-    k = np.empty((B, M))
-    hd = np.empty((B, M))
-    goal = np.empty((B, 3))
-    for b, p in enumerate(seq):
-        m = p.points.shape[0]
-        pts[b, :m], pts[b, m:] = p.points, p.points[-1]
-        s[b, :m], s[b, m:] = p.s, p.s[-1]
-        k[b, :m], k[b, m:] = p.curvature, 0.0
-        hd[b, :m], hd[b, m:] = p.heading, p.heading[-1]
-        goal[b] = p.goal
-    return pts, s, k, goal, hd
 
 
 class WheelSpeedController:
@@ -164,7 +131,8 @@ class WheelSpeedController:
         return self._const
 
     def command_batch(self, paths, poses, v, arrival_speed=0.0, dt: float = 1 / 60) -> np.ndarray:
-        """(B, 2) wheel speeds [ω_R, ω_L] for B robots; paths a PathBatch or list of Path.
+        """(B, 2) wheel speeds [ω_R, ω_L] for B robots; paths a PathBatch, or a list of Paths
+        and PathBatches (stacked by ``path.stack_paths``).
 
         paths may be any object with stacked ``points`` (B, M, 2), ``s``, ``curvature``,
         ``heading`` (B, M) and ``goal`` (B, 3) arrays, each row padded by repeating its end
@@ -174,7 +142,7 @@ class WheelSpeedController:
         two_a, inv_alat, h_vmax, inv_vmax, cos_rev, cos_spin, wheel_matrix, la0, la1 = (
             self._consts()
         )
-        pts, s, kap, goal, hd = _stack_paths(paths)
+        pts, s, kap, goal, hd = stack_paths(paths)
         B, M = s.shape
         poses = np.asarray(poses, dtype=np.float64)
         if poses.shape != (B, 3):

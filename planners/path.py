@@ -302,3 +302,63 @@ def resampled_paths_batch(
     out[:, -1] = g
     xy = out.view(np.float64).reshape(B, num_points, 2)
     return paths_from_points_batch(xy, None, goals, obstacles, clearance, planner)
+
+
+def stack_paths(paths) -> tuple[np.ndarray, ...]:
+    """(points (B, M, 2), s (B, M), curvature (B, M), goal (B, 3), heading (B, M)) of a
+    PathBatch (or any object with stacked arrays), a Path, or a sequence of Paths and
+    PathBatches, rows padded to the longest the way a PathBatch pads them: points, s and
+    heading repeat each row's end, curvature is 0. Consecutive rows of one batch covering
+    it all (one joint planning call, see ``PathBatch.rows``) are read from it directly."""
+    pts = getattr(paths, "points", None)
+    if pts is not None and np.ndim(pts) == 3:
+        return pts, paths.s, paths.curvature, paths.goal, paths.heading
+    if isinstance(paths, Path):
+        paths = [paths]
+    seq = paths if isinstance(paths, list | tuple) else list(paths)
+    if not seq:
+        raise ValueError("no paths to stack")
+    whole = _whole_parent(seq)
+    if whole is not None:
+        return stack_paths(whole)
+    if len(seq) == 1 and isinstance(seq[0], PathBatch):
+        return stack_paths(seq[0])
+    parts = [_as_rows(p) for p in seq]
+    B = sum(a[0].shape[0] for a in parts)
+    M = max(a[0].shape[1] for a in parts)
+    pts, s, kap, hd = np.empty((B, M, 2)), np.empty((B, M)), np.empty((B, M)), np.empty((B, M))
+    goal = np.empty((B, 3))
+    row = 0
+    for p_, s_, k_, g_, h_ in parts:
+        b, m = s_.shape
+        rows = slice(row, row + b)
+        pts[rows, :m], pts[rows, m:] = p_, p_[:, -1:]
+        s[rows, :m], s[rows, m:] = s_, s_[:, -1:]
+        kap[rows, :m], kap[rows, m:] = k_, 0.0
+        hd[rows, :m], hd[rows, m:] = h_, h_[:, -1:]
+        goal[rows] = g_
+        row += b
+    return pts, s, kap, goal, hd
+
+
+def _as_rows(p) -> tuple[np.ndarray, ...]:
+    """A Path as a batch of one, or a batch's stacked arrays (a PathBatch's own padding
+    is kept: its rows are already padded to its width)."""
+    if isinstance(p, Path):
+        goal = np.asarray(p.goal, dtype=np.float64).reshape(1, 3)
+        return p.points[None], p.s[None], p.curvature[None], goal, p.heading[None]
+    return p.points, p.s, p.curvature, np.asarray(p.goal, dtype=np.float64), p.heading
+
+
+def _whole_parent(seq: Sequence):
+    """The batch that ``seq`` are consecutive rows of, covering it all, else None."""
+    parent = getattr(seq[0], "parent", None)
+    if parent is None:
+        return None
+    row = 0
+    for b in seq:
+        p = getattr(b, "parent", None)
+        if p is None or p[0] is not parent[0] or p[1] != row:
+            return None
+        row = p[2]
+    return parent[0] if row == len(parent[0]) else None

@@ -257,7 +257,7 @@ def drive(controller: WheelSpeedController, plans: Sequence[TeamPlan], dt: float
             )
     if not parts:
         return [np.zeros((n, 2)) for n in sizes]
-    paths = _Stacked([p[0] for p in parts])
+    paths = [p[0] for p in parts]  # the controller stacks them (one joint call: as is)
     starts = np.concatenate([p[1] for p in parts])
     arrive = np.concatenate([p[2] for p in parts])
     rl = controller.command_batch(paths, starts[:, :3], starts[:, 3], arrive, dt)
@@ -274,64 +274,3 @@ def drive(controller: WheelSpeedController, plans: Sequence[TeamPlan], dt: float
             row += k
         out.append(mine)
     return out
-
-
-class _Stacked:
-    """Several path batches as one, padded to the longest by repeating each path's end."""
-
-    def __init__(self, batches: Sequence) -> None:
-        whole = _whole_parent(batches)
-        if whole is not None:  # the rows of one planner call, in order: nothing to stack
-            batches = [whole]
-        if len(batches) == 1 and hasattr(batches[0], "points"):
-            b = batches[0]
-            self.points, self.s, self.curvature = b.points, b.s, b.curvature
-            self.heading, self.goal = b.heading, b.goal
-            return
-        stacked = [_arrays(b) for b in batches]
-        m = max(a[0].shape[1] for a in stacked)
-        cols = []
-        for field_ in range(4):
-            rows = []
-            for a in stacked:
-                x = a[field_]
-                if x.shape[1] < m:
-                    pad = [(0, 0), (0, m - x.shape[1])] + [(0, 0)] * (x.ndim - 2)
-                    x = np.pad(x, pad, mode="edge")
-                rows.append(x)
-            cols.append(np.concatenate(rows))
-        self.points, self.s, self.curvature, self.heading = cols
-        self.goal = np.concatenate([a[4] for a in stacked])
-
-
-def _whole_parent(batches: Sequence):
-    """The batch that ``batches`` are consecutive rows of, covering it all, else None."""
-    parent = getattr(batches[0], "parent", None)
-    if parent is None:
-        return None
-    row = 0
-    for b in batches:
-        p = getattr(b, "parent", None)
-        if p is None or p[0] is not parent[0] or p[1] != row:
-            return None
-        row = p[2]
-    return parent[0] if row == len(parent[0]) else None
-
-
-def _arrays(batch) -> tuple[np.ndarray, ...]:
-    """(points, s, curvature, heading, goal) of a PathBatch or a list of Paths."""
-    if hasattr(batch, "points"):
-        return batch.points, batch.s, batch.curvature, batch.heading, batch.goal
-    paths = list(batch)
-    m = max(p.points.shape[0] for p in paths)
-
-    def pad(x: np.ndarray) -> np.ndarray:
-        return np.pad(x, [(0, m - len(x))] + [(0, 0)] * (x.ndim - 1), mode="edge")
-
-    return (
-        np.stack([pad(p.points) for p in paths]),
-        np.stack([pad(p.s) for p in paths]),
-        np.stack([pad(p.curvature) for p in paths]),
-        np.stack([pad(p.heading) for p in paths]),
-        np.stack([np.asarray(p.goal, dtype=float) for p in paths]),
-    )
