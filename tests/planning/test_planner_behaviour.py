@@ -6,7 +6,7 @@ import sys
 import numpy as np
 import pytest
 
-from planners import WheelSpeedController, body_velocity, get_planner, list_planners
+from planners import WheelSpeedController, body_velocity, get_planner, list_planners, scenes
 from planners import bezier as bz
 from planners.kinematics import unicycle_step, wrap_angle
 
@@ -15,11 +15,9 @@ CLEAR = 0.053 + 0.053 + 0.015
 
 
 def random_scene(rng, k=9):
-    lo, hi = np.array([-1.1, -0.9]), np.array([1.1, 0.9])
-    obs = rng.uniform(lo, hi, size=(k, 2))
-    start = np.r_[rng.uniform(lo, hi), rng.uniform(-np.pi, np.pi), rng.uniform(-1, 2)]
-    goal = np.r_[rng.uniform(lo, hi), rng.uniform(-np.pi, np.pi)]
-    return start, goal, obs
+    """One robot's (start, goal, obstacles) from the shared scene generator."""
+    starts, goals, obs = scenes.random_scene(rng, 1, k)
+    return starts[0], goals[0], obs[0]
 
 
 def dense_clearance(path, obs):
