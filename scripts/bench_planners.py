@@ -100,18 +100,23 @@ def main() -> None:
             accel._enabled = False
             rows.append((f"{name} numpy", best_of(single, reps), best_of(frame, reps)))
             accel._enabled = True
-    # What a match does: both teams (5 bezier_like + 5 bezier) planned in one joint call
-    # (planning only; the controller's share is the same either way).
+    # What a match does: both teams (5 bezier_like + 5 bezier) planned, then one controller
+    # call for all ten. Planned jointly, the controller reads the joint batch as it is;
+    # planned per team, it stacks the two batches first.
     like, classic = get_planner("bezier_like"), get_planner("bezier")
 
     def joint():
         st, gl, obs = pick()
-        plan_together([(like, st[:5], gl[:5], obs[:5]), (classic, st[5:], gl[5:], obs[5:])])
+        parts = plan_together([(like, st[:5], gl[:5], obs[:5]), (classic, st[5:], gl[5:], obs[5:])])
+        ctrl.command_batch(parts, st[:, :3], st[:, 3], zeros, 1 / 60)
 
     def apart():
         st, gl, obs = pick()
-        like.plan_batch(st[:5], gl[:5], obs[:5])
-        classic.plan_batch(st[5:], gl[5:], obs[5:])
+        parts = [
+            like.plan_batch(st[:5], gl[:5], obs[:5]),
+            classic.plan_batch(st[5:], gl[5:], obs[5:]),
+        ]
+        ctrl.command_batch(parts, st[:, :3], st[:, 3], zeros, 1 / 60)
 
     t_joint, t_apart = best_of(joint, args.repeats), best_of(apart, args.repeats)
     straight = dict((n, s) for n, s, _ in rows)["straight"]
@@ -127,8 +132,9 @@ def main() -> None:
             f"{s_us / straight:10.2f} {s_us / bare:10.1f} {rt:17.1f}x"
         )
     print(
-        f"planning a match frame, 5 bezier_like + 5 bezier: one joint call {t_joint:.1f} µs, "
-        f"a call per team {t_apart:.1f} µs ({t_apart / t_joint:.2f}x)"
+        f"a match frame, 5 bezier_like + 5 bezier planned + one controller call: planned in "
+        f"one joint call {t_joint:.1f} µs, a call per team {t_apart:.1f} µs "
+        f"({t_apart / t_joint:.2f}x)"
     )
 
 
