@@ -34,6 +34,17 @@ _STATE_FIELDS = (
 BALL, ROBOT, WALL, GOAL_BACK = 1, 2, 3, 4
 
 
+def _compiled_default() -> bool:
+    """Compiled substeps unless MIROSOT_NUMPY=1 or numba cannot be imported."""
+    if os.environ.get("MIROSOT_NUMPY", "") == "1":
+        return False
+    try:
+        import numba  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
 class World:
     """A MiroSot pitch with a ball and two teams of two-wheeled robots.
 
@@ -65,7 +76,7 @@ class World:
         self._offset = {"blue": 0, "yellow": sizes["blue"]}
         # Each substep's arithmetic compiled (physics.kernels) or in numpy (the reference);
         # the same switch as the planners': MIROSOT_NUMPY=1 selects numpy.
-        self.compiled: bool = os.environ.get("MIROSOT_NUMPY", "") != "1"
+        self.compiled: bool = _compiled_default()
         self._build()
         self.reset()
 

@@ -114,7 +114,7 @@ def test_compiled_joint_planning_with_per_robot_lambda_matches_the_reference():
         "import sys; sys.modules['numba'] = None",  # numba not installed
     ],
 )
-def test_planners_run_on_numpy_alone(block):
+def test_planners_and_the_simulator_run_on_numpy_alone(block):
     code = (
         f"{block}\n"
         "import numpy as np, sys\n"
@@ -122,6 +122,10 @@ def test_planners_run_on_numpy_alone(block):
         "p = get_planner('bezier_like').plan((0, 0, 0, 0), (1, 0.2, 0), [[0.5, 0.1]])\n"
         "assert not accel.enabled() and p.clear and p.repaired, p\n"
         "assert 'planners.bezier_kernel' not in sys.modules\n"
+        "from mirosot_sim.match import Match\n"  # and the simulator falls back too
+        "m = Match.from_config('middle', seed=1)\n"
+        "m.run(seconds=1.0)\n"
+        "assert not m.world.compiled and m.world.t > 0.99 and sys.modules.get('numba') is None\n"
         "print(round(p.min_clearance, 9))\n"
     )
     env = {k: v for k, v in os.environ.items() if k != "MIROSOT_NUMPY"}
