@@ -27,7 +27,8 @@ Everything is batched over robots with fixed-shape arrays: padded control polygo
 matmul of [-2x, -2y, x² + y²] of the obstacles with the samples gives all squared
 distances, reduced along contiguous rows), per-robot curve orders (and, planning
 jointly, per-robot λ) gathered from cached basis stacks, and masks instead of per-robot
-loops.
+loops. That numpy code is the reference; with numba (``accel.enabled()``) the same
+algorithm runs compiled, robot by robot (``bezier_kernel``), and tests hold the two equal.
 """
 
 from __future__ import annotations

@@ -7,7 +7,9 @@ profile limited by the wheel speed limit, the lateral acceleration (v ≤ sqrt(a
 the braking distance to the arrival speed and the acceleration limit. The robot is
 symmetric, so it drives backwards when the path leaves behind it. Near the goal it
 turns on the spot to the goal heading (modulo π, the robot has two equal faces).
-Everything is vectorised over robots; single calls use the batch code with B = 1.
+Everything is vectorised over robots; single calls use the batch code with B = 1. With
+numba (``accel.enabled()``) the same arithmetic runs compiled, robot by robot
+(``controller_kernel``); this numpy code is the reference it is tested against.
 """
 
 from __future__ import annotations
