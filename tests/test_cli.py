@@ -84,6 +84,7 @@ def test_a_bad_config_file_is_named(tmp_path):
 def test_help_explains_each_command():
     r = mirosot("--help")
     assert r.returncode == 0 and "match" in r.stdout and "scene" in r.stdout
+    assert "MIROSOT_NUMPY=1" in r.stdout  # the switch to the numpy reference is documented
     r = mirosot("match", "--help")
     assert r.returncode == 0
     for word in ("--league", "--blue", "--yellow", "--seconds", "--seed", "--json", "univector"):

@@ -23,7 +23,13 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="mirosot",
         description="mirosot-sim: a pymunk MiroSot robot-soccer simulator.",
-        epilog="Run 'mirosot COMMAND --help' for the options of each command.",
+        epilog=(
+            "Run 'mirosot COMMAND --help' for the options of each command.\n\n"
+            "environment:\n"
+            "  MIROSOT_NUMPY=1  run the numpy reference code instead of the numba-compiled\n"
+            "                   planner, controller and physics kernels (about 2x slower)"
+        ),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     sub = parser.add_subparsers(title="commands", metavar="COMMAND", parser_class=_Parser)
     match.add_parser(sub)
