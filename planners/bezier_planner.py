@@ -111,6 +111,13 @@ class BezierLikeConfig(BezierConfig):
         return self.lam
 
 
+def _width(cfg: BezierConfig, k: int) -> int:
+    """Columns of a padded control polygon with k obstacles: robot, virtual point ahead,
+    up to max_obstacles obstacles, the hitting-angle point, the target, an inserted point."""
+    inserted = cfg.max_inserted if cfg.repair else 0
+    return 3 + int(cfg.use_goal_heading) + min(cfg.max_obstacles, k) + inserted
+
+
 @lru_cache(maxsize=64)
 def _stacks(lam: float, m: int, N: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Basis rows per curve order n < N, zero-padded to N (read-only).
@@ -227,7 +234,7 @@ class BezierPlanner(Planner):
         B, k = starts.shape[0], obs.shape[1]
         K = min(cfg.max_obstacles, k)
         hp = 1 if cfg.use_goal_heading else 0
-        N = 3 + hp + K + (cfg.max_inserted if cfg.repair else 0)
+        N = _width(cfg, k)
         rows, r2 = _indices(B, N, cfg.num_points, k)[:2]
         p0x, p0y, th, v = starts.T
         gx, gy, gth = goals.T
@@ -339,8 +346,7 @@ class BezierPlanner(Planner):
         cfg = self.config
         m = cfg.num_points
         B, k = starts.shape[0], obs.shape[1]
-        K = min(cfg.max_obstacles, k)
-        N = 3 + int(cfg.use_goal_heading) + K + (cfg.max_inserted if cfg.repair else 0)
+        N = _width(cfg, k)
         if lams is None:
             lam = cfg.lam_value
             lam_key, lam_rows = (lam,), _zeros_intp(B)
