@@ -16,9 +16,7 @@ import math
 import numba
 import numpy as np
 
-# The same constants as the reference (bezier_planner).
-_OVERSHOOT = 1.6
-_MIN_WEIGHT2 = 0.15**2
+from .bezier_planner import _MIN_WEIGHT2, _OVERSHOOT  # the reference's constants
 
 # Indices into the parameter vectors built by ``kernel_params``.
 F_AHEAD_BASE, F_AHEAD_GAIN, F_AHEAD_FRAC, F_REV_EPS, F_CORRIDOR = 0, 1, 2, 3, 4

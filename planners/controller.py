@@ -315,5 +315,7 @@ class WheelSpeedController:
 
 _SCALARS = (int, float)
 
+# Below this measured speed (m/s, either way) the driving direction has no hysteresis.
+HYST_SPEED = 0.05
 # Edges of the measured speed for the reverse hysteresis: v < -0.05, |v| <= 0.05, v > 0.05.
-_HYST_EDGES = np.array([-0.05, np.nextafter(0.05, 1.0)])
+_HYST_EDGES = np.array([-HYST_SPEED, np.nextafter(HYST_SPEED, 1.0)])

@@ -12,13 +12,14 @@ import math
 import numba
 import numpy as np
 
+from .controller import HYST_SPEED
+
 # Indices into the parameter vector built by ``controller_params``.
 (
     F_TWO_A, F_INV_ALAT, F_H_VMAX, F_INV_VMAX, F_SIN_HYST, F_COS_SPIN, F_LA0, F_LA1,
     F_ACCEL, F_LAT_ACCEL, F_HEADING_GAIN, F_GOAL_TOL, F_HALF_AXLE, F_INV_R, F_MAX_WHEEL,
 ) = range(15)  # fmt: skip
 
-_HYST_SPEED = 0.05  # m/s: below it (in magnitude) the driving direction has no hysteresis
 _BIG = np.finfo(np.float64).max
 
 
@@ -66,9 +67,9 @@ def command(pts, s, kap, goal, hd, poses, v, va2, dt, fp, wheels):
         c, sn = math.cos(th), math.sin(th)
         er, ei = rx * c + ry * sn, ry * c - rx * sn
         dist = math.hypot(rx, ry)
-        if vb < -_HYST_SPEED:
+        if vb < -HYST_SPEED:
             ct = fp[F_SIN_HYST]
-        elif vb <= _HYST_SPEED:
+        elif vb <= HYST_SPEED:
             ct = 0.0
         else:
             ct = -fp[F_SIN_HYST]
