@@ -10,6 +10,7 @@ where numba is installed.
 
 from __future__ import annotations
 
+import contextlib
 import os
 
 _enabled: bool | None = None
@@ -53,3 +54,18 @@ def warm_up() -> None:
         np.zeros((1, 4)), np.array([[1.0, 0.0, 0.0]]), np.array([[[0.5, 0.02]]])
     )
     WheelSpeedController().command_batch(path, np.zeros((1, 3)), np.zeros(1), np.zeros(1))
+
+
+@contextlib.contextmanager
+def forced(on: bool):
+    """Run the block on the compiled kernels (on=True, which needs them available) or on
+    the numpy reference (on=False); benchmarks time both in one run."""
+    global _enabled
+    was = enabled()
+    if on and not was:
+        raise RuntimeError("the compiled kernels are off (MIROSOT_NUMPY=1 or numba missing)")
+    _enabled = on
+    try:
+        yield
+    finally:
+        _enabled = was

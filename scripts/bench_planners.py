@@ -76,9 +76,8 @@ def main() -> None:
 
     line = f"controller: command_batch, 10 robots x 48 samples = {best_of(command, 3000):.1f} µs"
     if accel.enabled():
-        accel._enabled = False
-        line += f" (numpy: {best_of(command, 3000):.1f} µs)"
-        accel._enabled = True
+        with accel.forced(False):
+            line += f" (numpy: {best_of(command, 3000):.1f} µs)"
     print(line)
     rows = []
     for name in list_planners():
@@ -97,9 +96,8 @@ def main() -> None:
         rows.append((name, best_of(single, reps), best_of(frame, reps)))
         if accel.enabled() and name in ("bezier", "bezier_like"):
             # the numpy reference on the same scenes: what compiling buys
-            accel._enabled = False
-            rows.append((f"{name} numpy", best_of(single, reps), best_of(frame, reps)))
-            accel._enabled = True
+            with accel.forced(False):
+                rows.append((f"{name} numpy", best_of(single, reps), best_of(frame, reps)))
     # What a match does: both teams (5 bezier_like + 5 bezier) planned, then one controller
     # call for all ten. Planned jointly, the controller reads the joint batch as it is;
     # planned per team, it stacks the two batches first.

@@ -15,12 +15,12 @@ from planners.scenes import random_scene
 
 
 @pytest.fixture(autouse=True, params=["compiled", "numpy"])
-def backend(request, monkeypatch):
+def backend(request):
     """Every test runs on the compiled controller (numba) and on the numpy code."""
     if request.param == "compiled" and not accel.enabled():
         pytest.skip("compiled kernels are off (MIROSOT_NUMPY=1 or no numba)")
-    monkeypatch.setattr(accel, "_enabled", request.param == "compiled")
-    return request.param
+    with accel.forced(request.param == "compiled"):
+        yield request.param
 
 
 def _wrap(a):
