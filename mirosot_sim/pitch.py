@@ -224,3 +224,13 @@ class Pitch:
         """Which (…, 2) points a disc of radius ``margin`` (m) can occupy without entering a
         wall: the field less its corner triangles, or a goal box."""
         return self.wall_distance(xy) >= margin
+
+    def planner_field(self, margin: float) -> dict[str, float]:
+        """The planners' field parameters for this pitch (``planners.ClearanceConfig``): a
+        robot centre keeps ``margin`` m from the walls."""
+        return {
+            "field_half_length": self.half_length,
+            "field_half_width": self.half_width,
+            "field_corner": self.corner,
+            "field_margin": margin,
+        }

@@ -57,3 +57,39 @@ def batch_arrays(starts, goals) -> tuple[np.ndarray, np.ndarray]:
     if not (np.isfinite(s).all() and np.isfinite(g).all()):
         raise ValueError("starts and goals must be finite (found NaN or inf)")
     return s, g
+
+
+def run_in(value, batch: int) -> np.ndarray:
+    """Run-in lengths (B,) in m: None (none), a scalar or (B,) finite values >= 0."""
+    if value is None:
+        return np.zeros(batch)
+    if isinstance(value, int | float):
+        if not (math.isfinite(value) and value >= 0):
+            raise ValueError(f"run_in must be finite and >= 0 (m), got {value!r}")
+        return np.full(batch, float(value))
+    arr = np.asarray(value, dtype=np.float64)
+    if arr.ndim == 0:
+        arr = np.full(batch, float(arr))
+    if arr.shape != (batch,):
+        raise ValueError(f"run_in must be a number or have shape (B={batch},), got {arr.shape}")
+    if not (np.isfinite(arr).all() and (arr >= 0).all()):
+        raise ValueError(f"run_in must be finite and >= 0 (m), got {arr.tolist()}")
+    return arr
+
+
+def faces(value, batch: int) -> np.ndarray:
+    """Face hints (B,) in {-1, 0, +1}: None (no hint), a scalar or (B,)."""
+    if value is None:
+        return np.zeros(batch, dtype=np.intp)
+    if isinstance(value, int) and value in (-1, 0, 1):
+        return np.full(batch, value, dtype=np.intp)
+    arr = np.asarray(value)
+    if arr.ndim == 0:
+        arr = np.full(batch, arr)
+    if arr.shape != (batch,):
+        raise ValueError(f"faces must be a number or have shape (B={batch},), got {arr.shape}")
+    out = arr.astype(np.intp)
+    if not (np.array_equal(out, arr) and max(out.tolist(), default=0) <= 1
+            and min(out.tolist(), default=0) >= -1):  # fmt: skip
+        raise ValueError(f"faces must be -1, 0 or +1, got {arr.tolist()}")
+    return out

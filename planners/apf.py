@@ -16,8 +16,10 @@ import dataclasses
 
 import numpy as np
 
-from .base import ClearanceConfig, Planner
-from .path import PathBatch, resampled_paths_batch
+from . import approach
+from .base import ClearanceConfig, Planner, Request
+from .path import PathBatch
+from .polyline import finish, resample
 
 # Every STALL_WINDOW steps, a path that moved less than STALL_FRACTION of the distance
 # it travelled is oscillating in a local minimum: it is closed there.
@@ -40,8 +42,12 @@ class APFPlanner(Planner):
     name = "apf"
     Config = APFConfig
 
-    def _plan_arrays(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray) -> PathBatch:
+    def _plan_arrays(self, req: Request) -> PathBatch:
         cfg = self.config
+        kept, ends, lengths, faces, direct = approach.prepare(
+            req.starts, req.goals, req.obstacles, req.run_in, req.faces, cfg
+        )
+        starts, goals, obs = req.starts, ends, req.obstacles
         B, k = starts.shape[0], obs.shape[1]
         h = cfg.step
         x = starts[:, 0] + 1j * starts[:, 1]
@@ -86,6 +92,5 @@ class APFPlanner(Planner):
             x = x + force * np.divide(free, fn, out=np.zeros(B), where=active)
             pts[:, i + 1] = x
             count += active
-        return resampled_paths_batch(
-            pts, count, goals, obs, cfg.clearance, self.name, cfg.num_points
-        )
+        lines = resample(pts, count, goals, cfg.num_points)
+        return finish(lines, req, kept, ends, lengths, faces, direct, cfg, self.name)

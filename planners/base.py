@@ -1,4 +1,12 @@
-"""Planner interface and config handling shared by every planner."""
+"""Planner interface and the configuration every planner shares.
+
+A planning request is a batch of robots: starts (B, 4) [x, y, θ, forward speed v], goals
+(B, 3) [x, y, θg], obstacles (B, k, 2), and per robot an optional run-in length (m) and
+face hint. Every planner answers with a :class:`~planners.path.PathBatch` of paths that
+start at the robot, stay on the field, arrive on the goal heading (a straight run-in of
+the requested length ends them) and say which face the robot drives on; the same
+clearance rules (:mod:`planners.clearance`) judge all of them.
+"""
 
 from __future__ import annotations
 
@@ -10,25 +18,47 @@ from typing import Any, ClassVar
 import numpy as np
 
 from . import _validate
+from .field import Field
 from .path import Path, PathBatch
 
 
 @dataclasses.dataclass(frozen=True)
 class ClearanceConfig:
-    """Clearance parameters common to all planners (metres by default).
+    """Parameters every planner shares (metres, radians, m/s).
 
-    A path is clear when every obstacle centre stays at least
-    robot_radius + obstacle_radius + margin from it (7.5 cm square robots: 0.053 m each).
+    Clearance: a path keeps robot_radius + obstacle_radius + margin from every obstacle
+    centre (7.5 cm square robots: a 0.053 m bounding circle each).
+    Field: the pitch the paths stay on (half length and width, corner triangle legs, the
+    margin a robot centre keeps from the walls); field_half_length = 0: unbounded.
+    Faces (:mod:`planners.approach`): allow_reverse lets a robot drive on its back face;
+    face_hysteresis (rad) and face_speed_cost (rad per m/s) weigh a change of face.
+    Strikes: an obstacle centred within strike_radius of a goal with a run-in is what the
+    robot strikes (the ball); run_in_points samples the run-in.
     """
 
     robot_radius: float = 0.053
     obstacle_radius: float = 0.053
     margin: float = 0.015
+    field_half_length: float = 0.0
+    field_half_width: float = 0.0
+    field_corner: float = 0.0
+    field_margin: float = 0.045
+    allow_reverse: bool = True
+    face_hysteresis: float = 0.3
+    face_speed_cost: float = 1.0
+    strike_radius: float = 0.07
+    run_in_points: int = 8
 
     @property
     def clearance(self) -> float:
         """Required centre-to-centre distance."""
         return self.robot_radius + self.obstacle_radius + self.margin
+
+    @property
+    def field(self) -> Field:
+        return Field(
+            self.field_half_length, self.field_half_width, self.field_corner, self.field_margin
+        )
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
@@ -39,6 +69,8 @@ class ClearanceConfig:
                 raise ValueError(f"{f.name} must be finite, got {value!r}")
             if isinstance(value, int | float) and value < 0 and f.name not in _SIGNED:
                 raise ValueError(f"{f.name} must be >= 0, got {value!r}")
+        if self.run_in_points < 1:
+            raise ValueError(f"run_in_points must be >= 1, got {self.run_in_points}")
 
 
 # Parameters that may legitimately be negative.
@@ -72,11 +104,37 @@ def make_config(cls: type, params: dict[str, Any], planner: str):
             raise ValueError(
                 f"parameter {key}={value!r} for planner {planner!r} must be {kind}"
             ) from exc
-    return cls(**typed)
+    try:
+        return cls(**typed)
+    except ValueError as exc:
+        raise ValueError(f"planner {planner!r}: {exc}") from None
+
+
+@dataclasses.dataclass(frozen=True)
+class Request:
+    """A validated batch: starts (B, 4), goals (B, 3), obstacles (B, k, 2) float64; run_in
+    (B,) m >= 0; faces (B,) hints in {-1, 0, +1} (0: none)."""
+
+    starts: np.ndarray
+    goals: np.ndarray
+    obstacles: np.ndarray
+    run_in: np.ndarray
+    faces: np.ndarray
+
+    def __len__(self) -> int:
+        return self.starts.shape[0]
+
+
+def make_request(starts, goals, obstacles=None, run_in=None, faces=None) -> Request:
+    """Validate and normalise a batch (errors name the bad value)."""
+    s, g = _validate.batch_arrays(starts, goals)
+    B = s.shape[0]
+    obs = _validate.obstacles(obstacles, batch=B)
+    return Request(s, g, obs, _validate.run_in(run_in, B), _validate.faces(faces, B))
 
 
 class Planner(ABC):
-    """plan(start=(x, y, theta, v), goal=(x, y, theta), obstacles=(k, 2)) -> Path."""
+    """plan(start=(x, y, θ, v), goal=(x, y, θg), obstacles=(k, 2), run_in=L, face=hint)."""
 
     name: ClassVar[str] = ""
     Config: ClassVar[type] = ClearanceConfig
@@ -88,8 +146,8 @@ class Planner(ABC):
         return f"{type(self).__name__}({self.config})"
 
     @abstractmethod
-    def _plan_arrays(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray) -> PathBatch:
-        """Plan validated arrays: starts (B, 4), goals (B, 3), obstacles (B, k, 2)."""
+    def _plan_arrays(self, req: Request) -> PathBatch:
+        """Plan a validated request."""
 
     def joint_key(self) -> tuple | None:
         """Planners returning equal keys can plan together in one call (``_plan_joint``);
@@ -97,19 +155,26 @@ class Planner(ABC):
         return None
 
     @classmethod
-    def _plan_joint(cls, parts: list) -> list[PathBatch]:
-        """Plan (planner, starts, goals, obstacles) requests with equal joint keys at once."""
+    def _plan_joint(cls, parts: list[tuple[Planner, Request]]) -> list[PathBatch]:
+        """Plan requests of planners with equal joint keys at once, one batch each."""
         raise NotImplementedError(f"{cls.__name__} does not plan jointly")
 
-    def plan(self, start, goal, obstacles=None) -> Path:
-        """Plan one path: start (x, y, theta, v), goal (x, y, theta), obstacles (k, 2)."""
+    def plan(self, start, goal, obstacles=None, *, run_in: float = 0.0, face: int = 0) -> Path:
+        """One path: start (x, y, θ, v), goal (x, y, θg), obstacles (k, 2); run_in m of
+        straight approach on the goal heading; face: the face driven last (for hysteresis:
+        pass the previous path's ``face``), 0 for none."""
         s, g = _validate.start_goal(start, goal)
         obs = _validate.obstacles(obstacles)
-        return self._plan_arrays(np.array([s]), np.array([g]), obs[None])[0]
+        req = Request(
+            np.array([s]),
+            np.array([g]),
+            obs[None],
+            _validate.run_in(run_in, 1),
+            _validate.faces(face, 1),
+        )
+        return self._plan_arrays(req)[0]
 
-    def plan_batch(self, starts, goals, obstacles=None) -> PathBatch:
-        """Plan B paths in one vectorised pass: starts (B, 4), goals (B, 3), obstacles
-        (B, k, 2) or (k, 2); a PathBatch (a sequence of Path)."""
-        s, g = _validate.batch_arrays(starts, goals)
-        obs = _validate.obstacles(obstacles, batch=s.shape[0])
-        return self._plan_arrays(s, g, obs)
+    def plan_batch(self, starts, goals, obstacles=None, *, run_in=None, faces=None) -> PathBatch:
+        """B paths at once: starts (B, 4), goals (B, 3), obstacles (B, k, 2) or (k, 2),
+        run_in (B,) or a scalar, faces (B,) hints; a PathBatch (a sequence of Path)."""
+        return self._plan_arrays(make_request(starts, goals, obstacles, run_in, faces))

@@ -1,309 +1,723 @@
-"""The Bézier planner compiled with numba: the algorithm of ``bezier_planner``, robot by robot.
+"""The Bézier planner compiled with numba: ``bezier_planner.plan_one``, line for line.
 
-``bezier_planner`` holds the reference, vectorised over robots with numpy, and its
-docstring explains the method; this module repeats it as loops over one robot's few
-control points, samples and obstacles, which numba compiles (imported only when
-:func:`planners.accel.enabled`). Each robot's repair stops as soon as its path is
-clear, which is what the batched passes amount to for that robot. Distances are
-computed as (p - o)², not expanded, so results agree with the reference to rounding
-(tests check it), not bit for bit.
+``bezier_planner`` holds the reference (plain numpy, one robot at a time) and its
+docstring explains the method; ``approach`` and ``clearance`` hold the shared rules. This
+module repeats all of it as loops over one robot's few control points, samples and
+obstacles, which numba compiles (imported only when :func:`planners.accel.enabled`).
+Results agree with the reference to rounding (tests hold them to it), not bit for bit.
 """
 
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numba
 import numpy as np
 
-from .bezier_planner import _MIN_WEIGHT2, _OVERSHOOT  # the reference's constants
-
-# Indices into the parameter vectors built by ``kernel_params``.
-F_AHEAD_BASE, F_AHEAD_GAIN, F_AHEAD_FRAC, F_REV_EPS, F_CORRIDOR = 0, 1, 2, 3, 4
-F_CLEARANCE, F_BEHIND, F_BEHIND_FRAC, F_REPAIR_MARGIN = 5, 6, 7, 8
-I_MAX_OBS, I_HEADING, I_REVERSE, I_ITERS, I_INSERT = 0, 1, 2, 3, 4
+from .approach import (
+    BLOCKED_CONE,
+    FUNNEL_SLOPE,
+    FUNNEL_SLOPE_IN,
+    FUNNEL_SPEED,
+    FUNNEL_WIDTH,
+    MOVING_SPEED,
+    RUN_IN_GAP,
+    TWO_PI,
+    WAY_BLEND,
+)
+from .bezier import bernstein_like_derivatives
+from .clearance import FAR, NEAR_SLACK, NEAR_SLACK_BLOCKED
+from .path import PathBatch
+from .tuning import MIN_PUSH_WEIGHT, OVERSHOOT, STEP_LIMIT
 
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
 
+# Indices into the parameter vectors built by ``kernel_params``.
+(
+    F_AHEAD_BASE,
+    F_AHEAD_GAIN,
+    F_AHEAD_FRAC,
+    F_BEHIND,
+    F_BEHIND_FRAC,
+    F_CORRIDOR,
+    F_OFFSET,
+    F_CLEARANCE,
+    F_MARGIN,
+    F_REPAIR_MARGIN,
+    F_FREE_START,
+    F_HYST,
+    F_SPEED_COST,
+    F_STRIKE,
+    F_XL,
+    F_YL,
+    F_CUT,
+) = range(17)
+I_HEADING, I_STRAIGHT_END, I_MAX_OBS, I_ITERS, I_REVERSE, I_RUN_POINTS = range(6)
+
 
 @_jit
-def _evaluate(cx, cy, W, n, zero_length, x0, y0, px, py):
-    """Samples px, py (m,) of the order-n curve with control points cx, cy; W (N, m) basis."""
+def _clamp(x, y, xl, yl, cut):
+    if xl == np.inf:
+        return x, y
+    x, y = min(max(x, -xl), xl), min(max(y, -yl), yl)
+    excess = abs(x) + abs(y) - cut
+    if excess > 0.0:
+        x -= math.copysign(0.5 * excess, x)
+        y -= math.copysign(0.5 * excess, y)
+    return x, y
+
+
+@_jit
+def _room_behind(gx, gy, gth, xl, yl, cut):
+    ux, uy = -math.cos(gth), -math.sin(gth)
+    room = np.inf
+    for k in range(2):
+        lim, p, d = (xl, gx, ux) if k == 0 else (yl, gy, uy)
+        if d > 1e-12:
+            room = min(room, (lim - p) / d)
+        elif d < -1e-12:
+            room = min(room, (-lim - p) / d)
+    for sx in (-1.0, 1.0):
+        for sy in (-1.0, 1.0):
+            d = sx * ux + sy * uy
+            if d > 1e-12:
+                room = min(room, (cut - sx * gx - sy * gy) / d)
+    return max(room, 0.0)
+
+
+@_jit
+def _free_behind(gx, gy, gth, length, obs, clearance, struck):
+    ux, uy = math.cos(gth), math.sin(gth)
+    for j in range(obs.shape[0]):
+        rx, ry = obs[j, 0] - gx, obs[j, 1] - gy
+        if rx * rx + ry * ry < struck * struck:
+            continue
+        back = -(rx * ux + ry * uy)
+        lat = rx * uy - ry * ux
+        if abs(lat) >= clearance:
+            continue
+        half = math.sqrt(clearance * clearance - lat * lat)
+        if back - half > 0.0:
+            length = min(length, back - half)
+    return length
+
+
+@_jit
+def _run_in_end(x0, y0, theta, v, gx, gy, gth, run_in, xl, yl, cut, obs, clearance, struck):
+    if run_in <= 0.0:
+        return gx, gy, 0.0, False
+    run_in = min(run_in, _room_behind(gx, gy, gth, xl, yl, cut))
+    run_in = _free_behind(gx, gy, gth, run_in, obs, clearance, struck)
+    ux, uy = math.cos(gth), math.sin(gth)
+    rx, ry = x0 - gx, y0 - gy
+    behind = -(rx * ux + ry * uy)
+    lat = abs(rx * uy - ry * ux)
+    slope = FUNNEL_SLOPE_IN if v * math.cos(theta - gth) > FUNNEL_SPEED else FUNNEL_SLOPE
+    if 0.0 < behind <= run_in + RUN_IN_GAP and lat <= min(FUNNEL_WIDTH, slope * behind):
+        length = max(behind - RUN_IN_GAP, 0.0)
+        return gx - length * ux, gy - length * uy, length, True
+    return gx - run_in * ux, gy - run_in * uy, run_in, False
+
+
+@_jit
+def _choose_face(
+    theta,
+    v,
+    x0,
+    y0,
+    ex,
+    ey,
+    gth,
+    hint,
+    obs,
+    clearance,
+    hysteresis,
+    speed_cost,
+    allow_reverse,
+    gx,
+    gy,
+    struck,
+):
+    if not allow_reverse:
+        return 1
+    dx = ex - x0 + WAY_BLEND * math.cos(gth)
+    dy = ey - y0 + WAY_BLEND * math.sin(gth)
+    way = math.atan2(dy, dx)
+    best, best_cost = 1, np.inf
+    for face in (1, -1):
+        heading = theta if face > 0 else theta + math.pi
+        a = heading - way
+        turn = abs(a - TWO_PI * np.round(a / TWO_PI))
+        cost = turn
+        if abs(v) > MOVING_SPEED and face * v < 0.0:
+            cost += speed_cost * abs(v)
+        if hint != 0 and face != hint:
+            cost += hysteresis
+        c, s = math.cos(heading), math.sin(heading)
+        for j in range(obs.shape[0]):
+            if math.hypot(obs[j, 0] - gx, obs[j, 1] - gy) < struck:
+                continue
+            ox, oy = obs[j, 0] - x0, obs[j, 1] - y0
+            d = math.hypot(ox, oy)
+            if 1e-9 < d < clearance and (ox * c + oy * s) > d * math.cos(BLOCKED_CONE):
+                cost += 2.0 * math.pi
+                break
+        if cost < best_cost:
+            best, best_cost = face, cost
+    return best
+
+
+@_jit
+def _evaluate(cx, cy, n, V, px, py):
+    """Samples px, py (m,) of the order-n polygon cx, cy; V (n+1, m) basis rows; exactly the
+    start when the polygon has no size."""
     m = px.shape[0]
-    if zero_length:  # start == goal: exactly the start, not the basis' sum-to-1 rounding
-        px[:] = x0
-        py[:] = y0
+    same = True
+    for j in range(1, n + 1):
+        if cx[j] != cx[0] or cy[j] != cy[0]:
+            same = False
+    if same:
+        px[:] = cx[0]
+        py[:] = cy[0]
         return
-    px[:] = 0.0
-    py[:] = 0.0
-    for j in range(n + 1):
-        a, c = cx[j], cy[j]
-        for i in range(m):
-            w = W[j, i]
-            px[i] += a * w
-            py[i] += c * w
+    for i in range(m):
+        x = y = 0.0
+        for j in range(n + 1):
+            x += cx[j] * V[j, i]
+            y += cy[j] * V[j, i]
+        px[i], py[i] = x, y
 
 
 @_jit
-def _measure(px, py, ox, oy, ia, dj2):
-    """Sampling allowance h²/4 (h the longest segment); each obstacle's closest sample ia
-    and its squared distance dj2."""
-    m = px.shape[0]
-    hmax = 0.0
-    for i in range(1, m):
-        hx, hy = px[i] - px[i - 1], py[i] - py[i - 1]
-        h2 = hx * hx + hy * hy
-        if h2 > hmax:
-            hmax = h2
-    for j in range(ox.shape[0]):
+def _bbox(px, py):
+    return px.min(), px.max(), py.min(), py.max()
+
+
+@_jit
+def _within(ox, oy, box, reach):
+    return box[0] - reach <= ox <= box[1] + reach and box[2] - reach <= oy <= box[3] + reach
+
+
+@_jit
+def _closest(px, py, obs, gx, gy, struck, clearance, idx, d2, look):
+    """Each obstacle's closest checked sample (the struck one is not checked within the
+    clearance of the goal); obstacles with ``look`` False are skipped (d2 = inf)."""
+    m, k = px.shape[0], obs.shape[0]
+    for j in range(k):
         best, at = np.inf, 0
-        qx, qy = ox[j], oy[j]
-        for i in range(m):
-            dx, dy = px[i] - qx, py[i] - qy
-            d = dx * dx + dy * dy
-            if d < best:
-                best, at = d, i
-        ia[j], dj2[j] = at, best
-    return 0.25 * hmax
+        if look[j]:
+            ox, oy = obs[j, 0], obs[j, 1]
+            for i in range(m):
+                dx, dy = px[i] - ox, py[i] - oy
+                d = dx * dx + dy * dy
+                if d < best:
+                    if struck[j] and math.hypot(px[i] - gx, py[i] - gy) < clearance:
+                        continue
+                    best, at = d, i
+        idx[j], d2[j] = at, best
 
 
 @_jit
-def plan(starts, goals, obs, lam_rows, VT, DT, fp, ip, points, s, curv, heading, flags, dmin,
-         ctrl, order):  # fmt: skip
-    """Plan B robots. starts (B, 4), goals (B, 3), obs (B, k, 2); lam_rows (B,) index into
-    the basis stacks VT (L, N, N, m) and DT (L, N, N, 2m) (``_stacks`` of the reference).
-    Writes points (B, m, 2), s, curv, heading (B, m), flags (B, 2) [clear, repaired],
-    dmin (B,), ctrl (B, N, 2) and order (B,)."""
+def _root(group, a):
+    while group[a] != a:
+        a = group[a]
+    return a
+
+
+@_jit
+def _passing_sides(px, py, idx, obs, clearance, xl, yl, cut, sides, seen):
+    """bezier_planner.passing_sides for the obstacles ``seen`` (the others get 0)."""
+    k, m = obs.shape[0], px.shape[0]
+    nx, ny, lean = np.empty(k), np.empty(k), np.empty(k)
+    for j in range(k):
+        i = idx[j]
+        tx = px[min(i + 1, m - 1)] - px[max(i - 1, 0)]
+        ty = py[min(i + 1, m - 1)] - py[max(i - 1, 0)]
+        t = max(math.hypot(tx, ty), 1e-12)
+        tx, ty = tx / t, ty / t
+        nx[j], ny[j] = -ty, tx
+        lean[j] = (obs[j, 0] - px[i]) * nx[j] + (obs[j, 1] - py[i]) * ny[j]
+    group = np.arange(k)
+    for a in range(k):
+        if not seen[a]:
+            continue
+        for b in range(a + 1, k):
+            if (
+                seen[b]
+                and math.hypot(obs[a, 0] - obs[b, 0], obs[a, 1] - obs[b, 1]) < 2.0 * clearance
+            ):
+                group[_root(group, b)] = _root(group, a)
+    for j in range(k):
+        if not seen[j]:
+            sides[j, 0] = sides[j, 1] = 0.0
+            continue
+        rj = _root(group, j)
+        total = 0.0
+        for a in range(k):
+            if seen[a] and _root(group, a) == rj:
+                total += lean[a]
+        side = -1.0 if total >= 0.0 else 1.0
+        ox, oy = obs[j, 0], obs[j, 1]
+        here = _room(ox, oy, side * nx[j], side * ny[j], clearance, xl, yl, cut)
+        if not here and _room(ox, oy, -side * nx[j], -side * ny[j], clearance, xl, yl, cut):
+            side = -side
+        sides[j, 0], sides[j, 1] = side * nx[j], side * ny[j]
+
+
+@_jit
+def _room(ox, oy, nx, ny, clearance, xl, yl, cut):
+    qx, qy = ox + clearance * nx, oy + clearance * ny
+    cx, cy = _clamp(qx, qy, xl, yl, cut)
+    return cx == qx and cy == qy
+
+
+@_jit
+def plan(
+    starts, goals, obs, run_in, hints, lam_rows, stacks, fp, ip, points, rows, per, ints, ctrl
+):
+    """Plan B robots (``bezier_planner.plan_one`` each). stacks (3, L, N, N, m): basis
+    values and derivatives, [kind, λ row, order, point, sample]. Writes the PathBatch rows:
+    points (B, M, 2); rows (3, B, M) s, curvature, heading; per (4, B) min_clearance,
+    tight_s, blocked_s, run_in_s; ints (5, B) clear, repaired, face, count, order; ctrl."""
+    V, D1, D2 = stacks[0], stacks[1], stacks[2]
+    s, curv, heading = rows[0], rows[1], rows[2]
+    dmin, tight, blocked, run_at = per[0], per[1], per[2], per[3]
     B, k = starts.shape[0], obs.shape[1]
-    N, m = VT.shape[2], VT.shape[3]
-    K = min(ip[I_MAX_OBS], k)
-    hp = ip[I_HEADING]
-    last_fixed = 2 if hp else 1
-    R2 = fp[F_CLEARANCE] * fp[F_CLEARANCE]
+    m = V.shape[3]
+    R = fp[F_CLEARANCE]
+    xl, yl, cut = fp[F_XL], fp[F_YL], fp[F_CUT]
+    K = ip[I_MAX_OBS]
+    n_run = ip[I_RUN_POINTS]
+    N = ctrl.shape[1]
     cx, cy = np.empty(N), np.empty(N)
     px, py = np.empty(m), np.empty(m)
-    ox, oy = np.empty(k), np.empty(k)
-    proj, lat = np.empty(k), np.empty(k)
-    on_way = np.zeros(k, dtype=np.bool_)
-    used = np.zeros(k, dtype=np.bool_)
-    ignored = np.zeros(k, dtype=np.bool_)
-    ia = np.zeros(k, dtype=np.int64)
-    dj2 = np.empty(k)
-    w0, w1 = np.empty(N), np.empty(N)
+    mem_j = np.empty(max(K, 1), dtype=np.int64)
+    mem_x, mem_y = np.empty(max(K, 1)), np.empty(max(K, 1))
+    tail_x, tail_y = np.empty(3), np.empty(3)
+    need, struck = np.empty(k), np.zeros(k, dtype=np.bool_)
+    idx, d2 = np.zeros(k, dtype=np.int64), np.empty(k)
+    sides = np.zeros((k, 2))
+    near = np.empty(k, dtype=np.int64)
+    bad = np.zeros(k, dtype=np.bool_)
+    seen = np.zeros(k, dtype=np.bool_)
     for b in range(B):
-        p0x, p0y, th, v = starts[b, 0], starts[b, 1], starts[b, 2], starts[b, 3]
-        gx, gy, gth = goals[b, 0], goals[b, 1], goals[b, 2]
-        chx, chy = gx - p0x, gy - p0y
-        dd = chx * chx + chy * chy
-        dist = math.sqrt(dd)
-        zl = dd == 0.0
-        hx, hy = math.cos(th), math.sin(th)
-        # --- the control polygon
-        av = abs(v)
-        d_ahead = min(fp[F_AHEAD_BASE] + fp[F_AHEAD_GAIN] * av, fp[F_AHEAD_FRAC] * dist)
-        if ip[I_REVERSE] and av < fp[F_REV_EPS]:
-            rev = hx * chx + hy * chy < 0.0
-        else:
-            rev = v < 0.0
-        if rev:
-            d_ahead = -d_ahead
-        cx[0], cy[0] = p0x, p0y
-        cx[1], cy[1] = p0x + d_ahead * hx, p0y + d_ahead * hy
-        cx[2:] = gx
-        cy[2:] = gy
-        n_on = 0
-        for j in range(k):
-            ox[j], oy[j] = obs[b, j, 0], obs[b, j, 1]
-            rx, ry = ox[j] - p0x, oy[j] - p0y
-            proj[j] = rx * chx + ry * chy
-            lat[j] = abs(rx * chy - ry * chx)
-            on_way[j] = proj[j] > 0.0 and proj[j] < dd and lat[j] < fp[F_CORRIDOR] * dist
-            n_on += on_way[j]
-            gx_, gy_ = rx - chx, ry - chy
-            ignored[j] = rx * rx + ry * ry < R2 or gx_ * gx_ + gy_ * gy_ < R2
-            used[j] = False
-        if n_on > K:  # keep the K closest to the chord (ties kept, as the reference)
-            keys = np.sort(lat[on_way])
-            cut = keys[K - 1] if K > 0 else -np.inf
-            for j in range(k):
-                on_way[j] = on_way[j] and lat[j] <= cut
-        nv = 0
-        for slot in range(K):  # along the chord, first index first among equals
-            best, bp = -1, np.inf
-            for j in range(k):
-                if on_way[j] and not used[j] and proj[j] < bp:
-                    best, bp = j, proj[j]
-            if best < 0:
-                break
-            used[best] = True
-            cx[2 + slot], cy[2 + slot] = ox[best], oy[best]
-            nv += 1
-        if hp:
-            d_b = min(fp[F_BEHIND], fp[F_BEHIND_FRAC] * dist)
-            cx[2 + nv] = gx - d_b * math.cos(gth)
-            cy[2 + nv] = gy - d_b * math.sin(gth)
-        n = 2 + hp + nv
+        ob = obs[b]
+        x0, y0, th, v = starts[b, 0], starts[b, 1], starts[b, 2], starts[b, 3]
+        gx, gy = _clamp(goals[b, 0], goals[b, 1], xl, yl, cut)
+        gth = goals[b, 2]
+        rin = run_in[b]
+        struck_r = fp[F_STRIKE] if rin > 0.0 else 0.0
+        ex, ey, length, direct = _run_in_end(
+            x0, y0, th, v, gx, gy, gth, rin, xl, yl, cut, ob, R, struck_r
+        )
+        face = _choose_face(
+            th,
+            v,
+            x0,
+            y0,
+            ex,
+            ey,
+            gth,
+            hints[b],
+            ob,
+            R,
+            fp[F_HYST],
+            fp[F_SPEED_COST],
+            ip[I_REVERSE] != 0,
+            gx,
+            gy,
+            struck_r,
+        )
         li = lam_rows[b]
-        _evaluate(cx, cy, VT[li, n], n, zl, p0x, p0y, px, py)
-        allow = _measure(px, py, ox, oy, ia, dj2)
 
-        # --- the repair
-        repaired = False
-        inserted = False
-        for it in range(ip[I_ITERS] if k else 0):
-            j0, j1, e0, e1 = 0, 0, np.inf, np.inf  # the two worst obstacles, worst first
-            for j in range(k):
-                if ignored[j]:
+        # --- the polygon without obstacles
+        dist = math.hypot(ex - x0, ey - y0)
+        d_ahead = min(fp[F_AHEAD_BASE] + fp[F_AHEAD_GAIN] * abs(v), fp[F_AHEAD_FRAC] * dist)
+        ax, ay = _clamp(
+            x0 + face * d_ahead * math.cos(th), y0 + face * d_ahead * math.sin(th), xl, yl, cut
+        )
+        n_tail = 1
+        tail_x[0], tail_y[0] = ex, ey
+        if direct:
+            ax, ay = 0.5 * (x0 + ex), 0.5 * (y0 + ey)
+        elif ip[I_HEADING]:
+            d_b = min(fp[F_BEHIND], fp[F_BEHIND_FRAC] * dist)
+            d_b = max(_free_behind(ex, ey, gth, d_b, ob, R - fp[F_MARGIN], struck_r), 0.25 * d_b)
+            n_tail = 0
+            for f in (2.0, 1.0):
+                if f == 2.0 and not ip[I_STRAIGHT_END]:
                     continue
-                if dj2[j] < e0:
-                    j1, e1 = j0, e0
-                    j0, e0 = j, dj2[j]
-                elif dj2[j] < e1:
-                    j1, e1 = j, dj2[j]
-            viol = e0 < R2 + allow
-            if it == 0:
-                repaired = viol
-            if not viol:
-                break
-            tgt = math.sqrt(R2 + allow) + fp[F_REPAIR_MARGIN]
-            # unit vectors obstacle -> closest sample (sideways if on the curve)
-            dw0 = math.sqrt(max(e0, 1e-24))
-            i0 = ia[j0]
-            ux0, uy0 = (px[i0] - ox[j0]) / dw0, (py[i0] - oy[j0]) / dw0
-            if e0 < allow:
-                ux0, uy0 = _sideways(px, py, i0, ux0, uy0)
-            n_max = n - last_fixed
-            g11 = 0.0
-            W = VT[li, n]
-            for c in range(N):
-                w0[c] = W[c, i0] if 2 <= c <= n_max else 0.0
-                g11 += w0[c] * w0[c]
-            push = g11 > _MIN_WEIGHT2
-            ins = not push and not inserted and ip[I_INSERT] > 0
-            if not (push or ins):
-                break  # nothing a pass could change (e.g. an obstacle at the goal)
-            if push:
-                n1 = (tgt - dw0) * _OVERSHOOT
-                second = k > 1 and e1 < np.inf
-                dw1 = math.sqrt(max(e1, 1e-24)) if second else 0.0
-                second = second and dw1 < tgt + 0.25 * fp[F_CLEARANCE]
-                l1 = l2 = ux1 = uy1 = 0.0
-                if second:
-                    i1 = ia[j1]
-                    ux1, uy1 = (px[i1] - ox[j1]) / dw1, (py[i1] - oy[j1]) / dw1
-                    if e1 < allow:
-                        ux1, uy1 = _sideways(px, py, i1, ux1, uy1)
-                    g12 = g22 = 0.0
-                    for c in range(N):
-                        w1[c] = W[c, i1] if 2 <= c <= n_max else 0.0
-                        g12 += w0[c] * w1[c]
-                        g22 += w1[c] * w1[c]
-                    n2 = max(tgt - dw1, 0.0)
-                    g12 *= ux0 * ux1 + uy0 * uy1
-                    g22 += 1e-4
-                else:
-                    n2, g12, g22 = 0.0, 0.0, 1.0
-                    w1[:] = 0.0
-                g11 += 1e-4
-                inv = 1.0 / (g11 * g22 - g12 * g12)
-                l1 = (g22 * n1 - g12 * n2) * inv
-                l2 = (g11 * n2 - g12 * n1) * inv
-                big = 0.0
-                for c in range(N):
-                    dx = l1 * ux0 * w0[c] + l2 * ux1 * w1[c]
-                    dy = l1 * uy0 * w0[c] + l2 * uy1 * w1[c]
-                    w0[c], w1[c] = dx, dy  # reuse the rows for the displacement
-                    big = max(big, abs(dx), abs(dy))
-                scale = min(1.0, 8.0 * tgt / max(big, 1e-300))
-                for c in range(N):
-                    cx[c] += w0[c] * scale
-                    cy[c] += w1[c] * scale
-            else:
-                # one offset point beyond the worst obstacle, between the control points
-                # around its closest sample
-                inserted = True
-                pos = int(math.floor(i0 * (1.0 / (m - 1)) * n)) + 1
-                pos = min(max(pos, 2), n + 1 - last_fixed)
-                for c in range(N - 1, pos, -1):
-                    cx[c], cy[c] = cx[c - 1], cy[c - 1]
-                cx[pos] = ox[j0] + 2.0 * tgt * ux0
-                cy[pos] = oy[j0] + 2.0 * tgt * uy0
-                n += 1
-            _evaluate(cx, cy, VT[li, n], n, zl, p0x, p0y, px, py)
-            allow = _measure(px, py, ox, oy, ia, dj2)
+                tail_x[n_tail], tail_y[n_tail] = _clamp(
+                    ex - f * d_b * math.cos(gth), ey - f * d_b * math.sin(gth), xl, yl, cut
+                )
+                n_tail += 1
+            tail_x[n_tail], tail_y[n_tail] = ex, ey
+            n_tail += 1
+        for j in range(k):  # clearance.required
+            d0 = math.hypot(ob[j, 0] - x0, ob[j, 1] - y0)
+            need[j] = max(d0 - NEAR_SLACK, 0.0) if d0 < R else R
+            struck[j] = rin > 0.0 and math.hypot(ob[j, 0] - gx, ob[j, 1] - gy) < fp[F_STRIKE]
+        free_start = abs(v) < fp[F_FREE_START]
 
-        # --- derivatives, curvature, arc length, clearance report
-        D = DT[li, n]
-        s[b, 0] = 0.0
+        # --- obstacles near the way
+        n_mem = 0
+        if k and not direct:
+            n = 1 + n_tail
+            cx[0], cy[0], cx[1], cy[1] = x0, y0, ax, ay
+            for t in range(n_tail):
+                cx[2 + t], cy[2 + t] = tail_x[t], tail_y[t]
+            _evaluate(cx, cy, n, V[li, n], px, py)
+            box = _bbox(px, py)
+            for j in range(k):
+                seen[j] = _within(ob[j, 0], ob[j, 1], box, fp[F_CORRIDOR] + R)
+            _closest(px, py, ob, gx, gy, struck, R, idx, d2, seen)
+            _passing_sides(px, py, idx, ob, R, xl, yl, cut, sides, seen)
+            n_near = 0
+            for j in range(k):
+                if d2[j] < fp[F_CORRIDOR] ** 2 and need[j] == R:
+                    near[n_near] = j
+                    n_near += 1
+            # the K closest (by distance, then index) ...
+            for a in range(n_near):
+                for c in range(a + 1, n_near):
+                    ja, jc = near[a], near[c]
+                    if d2[jc] < d2[ja] or (d2[jc] == d2[ja] and jc < ja):
+                        near[a], near[c] = jc, ja
+            n_near = min(n_near, K)
+            # ... in the order the way passes them (by sample, then index)
+            for a in range(n_near):
+                for c in range(a + 1, n_near):
+                    ja, jc = near[a], near[c]
+                    if idx[jc] < idx[ja] or (idx[jc] == idx[ja] and jc < ja):
+                        near[a], near[c] = jc, ja
+            for a in range(n_near):
+                j = near[a]
+                qx = ob[j, 0] + fp[F_OFFSET] * R * sides[j, 0]
+                qy = ob[j, 1] + fp[F_OFFSET] * R * sides[j, 1]
+                mem_j[n_mem] = j
+                mem_x[n_mem], mem_y[n_mem] = _clamp(qx, qy, xl, yl, cut)
+                n_mem += 1
+
+        # --- repair
+        n = _polygon(x0, y0, ax, ay, mem_x, mem_y, n_mem, tail_x, tail_y, n_tail, cx, cy)
+        _evaluate(cx, cy, n, V[li, n], px, py)
+        repaired = False
+        iters = ip[I_ITERS] if (k and not direct) else 0
+        for it in range(iters):
+            hmax = 0.0
+            for i in range(1, m):
+                hx, hy = px[i] - px[i - 1], py[i] - py[i - 1]
+                hmax = max(hmax, math.sqrt(hx * hx + hy * hy))
+            allow = 0.25 * hmax * hmax
+            box = _bbox(px, py)
+            reach = math.sqrt(R * R + allow)
+            for j in range(k):  # farther obstacles cannot be too close; members are needed
+                seen[j] = _within(ob[j, 0], ob[j, 1], box, reach)
+            for a in range(n_mem):
+                seen[mem_j[a]] = True
+            _closest(px, py, ob, gx, gy, struck, R, idx, d2, seen)
+            any_bad = False
+            for j in range(k):
+                bad[j] = d2[j] < need[j] * need[j] + allow
+                any_bad = any_bad or bad[j]
+            if it == 0:
+                repaired = any_bad
+            if not any_bad:
+                break
+            for j in range(k):  # newcomers first
+                if not bad[j] or n_mem >= K or need[j] != R:
+                    continue
+                owned = False
+                for a in range(n_mem):
+                    owned = owned or mem_j[a] == j
+                if owned:
+                    continue
+                pos = 0
+                for a in range(n_mem):
+                    if idx[mem_j[a]] <= idx[j]:
+                        pos += 1
+                for a in range(n_mem, pos, -1):
+                    mem_j[a], mem_x[a], mem_y[a] = mem_j[a - 1], mem_x[a - 1], mem_y[a - 1]
+                mem_j[pos], mem_x[pos], mem_y[pos] = j, px[idx[j]], py[idx[j]]
+                n_mem += 1
+            n = 1 + n_mem + n_tail
+            W = V[li, n]
+            changed = False
+            turn_x = turn_y = 0.0
+            for j in range(k):
+                if not bad[j]:
+                    continue
+                i = idx[j]
+                slot = -1
+                for a in range(n_mem):
+                    if mem_j[a] == j:
+                        slot = a
+                w = 0.0 if slot < 0 else W[2 + slot, i]
+                lack = math.sqrt(need[j] * need[j] + allow) + fp[F_REPAIR_MARGIN] - math.sqrt(d2[j])
+                if free_start and W[1, i] > w:
+                    turn_x += OVERSHOOT * lack / W[1, i] * sides[j, 0]
+                    turn_y += OVERSHOOT * lack / W[1, i] * sides[j, 1]
+                    continue
+                if slot < 0 or w < MIN_PUSH_WEIGHT:
+                    continue
+                step = min(OVERSHOOT * lack / w, STEP_LIMIT * R)
+                mem_x[slot], mem_y[slot] = _clamp(
+                    mem_x[slot] + step * sides[j, 0], mem_y[slot] + step * sides[j, 1], xl, yl, cut
+                )
+                changed = True
+            if turn_x * turn_x + turn_y * turn_y > 0.0:
+                qx, qy = ax + turn_x, ay + turn_y
+                d = math.hypot(qx - x0, qy - y0)
+                if d > 1e-9:
+                    ax, ay = _clamp(
+                        x0 + d_ahead * (qx - x0) / d, y0 + d_ahead * (qy - y0) / d, xl, yl, cut
+                    )
+                    changed = True
+            n = _polygon(x0, y0, ax, ay, mem_x, mem_y, n_mem, tail_x, tail_y, n_tail, cx, cy)
+            _evaluate(cx, cy, n, V[li, n], px, py)
+            if not changed:
+                break
+
+        # --- the finished path
+        same = True
+        for j in range(1, n + 1):
+            if cx[j] != cx[0] or cy[j] != cy[0]:
+                same = False
+        E1, E2 = D1[li, n], D2[li, n]
         for i in range(m):
             d1x = d1y = d2x = d2y = 0.0
-            if not zl:
+            if not same:
                 for j in range(n + 1):
-                    a, c = cx[j], cy[j]
-                    u, w = D[j, i], D[j, m + i]
-                    d1x += a * u
-                    d1y += c * u
-                    d2x += a * w
-                    d2y += c * w
+                    d1x += cx[j] * E1[j, i]
+                    d1y += cy[j] * E1[j, i]
+                    d2x += cx[j] * E2[j, i]
+                    d2y += cy[j] * E2[j, i]
             sp2 = d1x * d1x + d1y * d1y
             curv[b, i] = (d1x * d2y - d1y * d2x) / (sp2 * math.sqrt(sp2)) if sp2 > 1e-200 else 0.0
-            if sp2 < 1e-24:  # stationary: the curve leaves along P''; zero length: goal heading
-                if abs(d2x) < 1e-12 and abs(d2y) < 1e-12:
-                    heading[b, i] = gth
-                else:
-                    heading[b, i] = math.atan2(d2y, d2x)
-            else:
-                heading[b, i] = math.atan2(d1y, d1x)
+            tx, ty = (d2x, d2y) if sp2 < 1e-24 else (d1x, d1y)
+            heading[b, i] = gth if math.hypot(tx, ty) < 1e-12 else math.atan2(ty, tx)
             points[b, i, 0], points[b, i, 1] = px[i], py[i]
-            if i:
-                hx, hy = px[i] - px[i - 1], py[i] - py[i - 1]
-                s[b, i] = s[b, i - 1] + math.sqrt(hx * hx + hy * hy)
-        if k:
-            lb2 = np.inf
-            for j in range(k):
-                lb2 = min(lb2, dj2[j])
-            lb2 -= allow
-            flags[b, 0] = lb2 >= R2
-            dmin[b] = math.sqrt(max(lb2, 0.0))
+        M = m
+        if length > 0.0:
+            run_heading = math.atan2(gy - ey, gx - ex)
+            for r in range(n_run):
+                t = (r + 1) / n_run
+                points[b, m + r, 0] = ex + t * (gx - ex)
+                points[b, m + r, 1] = ey + t * (gy - ey)
+                curv[b, m + r] = 0.0
+                heading[b, m + r] = run_heading
+            M = m + n_run
+        s[b, 0] = 0.0
+        for i in range(1, M):
+            hx = points[b, i, 0] - points[b, i - 1, 0]
+            hy = points[b, i, 1] - points[b, i - 1, 1]
+            s[b, i] = s[b, i - 1] + math.sqrt(hx * hx + hy * hy)
+        for i in range(M, points.shape[1]):  # padding repeats the end
+            points[b, i, 0], points[b, i, 1] = points[b, M - 1, 0], points[b, M - 1, 1]
+            s[b, i], heading[b, i], curv[b, i] = s[b, M - 1], heading[b, M - 1], 0.0
+        clear, low, tight_s, blocked_s = _report(
+            points[b], s[b], M, ob, need, struck, gx, gy, R, fp[F_MARGIN]
+        )
+        ints[0, b], ints[1, b], ints[2, b], ints[3, b] = clear, repaired, face, M
+        dmin[b], tight[b], blocked[b] = low, tight_s, blocked_s
+        if direct:
+            run_at[b] = 0.0
+        elif length > 0.0:
+            run_at[b] = s[b, m - 1]
         else:
-            flags[b, 0] = True
-            dmin[b] = np.inf
-        flags[b, 1] = repaired
+            run_at[b] = np.inf
         for c in range(N):
-            ctrl[b, c, 0], ctrl[b, c, 1] = cx[c], cy[c]
-        order[b] = n
+            j = min(c, n)
+            ctrl[b, c, 0], ctrl[b, c, 1] = cx[j], cy[j]
+        ints[4, b] = n
 
 
 @_jit
-def _sideways(px, py, i, ux, uy):
-    """The normal of the curve at sample i, on the side of (ux, uy) (an obstacle on the
-    curve is pushed across it)."""
-    m = px.shape[0]
-    nxt, prv = min(i + 1, m - 1), max(i - 1, 0)
-    tx, ty = px[nxt] - px[prv], py[nxt] - py[prv]
-    side = -1.0 if uy * tx - ux * ty < 0.0 else 1.0
-    side /= max(math.sqrt(tx * tx + ty * ty), 1e-300)
-    return -ty * side, tx * side
+def _polygon(x0, y0, ax, ay, mem_x, mem_y, n_mem, tail_x, tail_y, n_tail, cx, cy):
+    """Fill cx, cy with robot, point ahead, obstacle points, tail; returns the order."""
+    cx[0], cy[0], cx[1], cy[1] = x0, y0, ax, ay
+    for a in range(n_mem):
+        cx[2 + a], cy[2 + a] = mem_x[a], mem_y[a]
+    for t in range(n_tail):
+        cx[2 + n_mem + t], cy[2 + n_mem + t] = tail_x[t], tail_y[t]
+    return 1 + n_mem + n_tail
+
+
+@_jit
+def _report(pts, s, M, obs, need, struck, gx, gy, clearance, margin):
+    """clearance.report for the first M samples of pts."""
+    k = obs.shape[0]
+    if k == 0:
+        return True, np.inf, np.inf, np.inf
+    hmax = 0.0
+    for i in range(1, M):
+        hx, hy = pts[i, 0] - pts[i - 1, 0], pts[i, 1] - pts[i - 1, 1]
+        hmax = max(hmax, math.sqrt(hx * hx + hy * hy))
+    allow = 0.25 * hmax * hmax
+    any_struck = False
+    lim_tight, lim_touch = np.empty(k), np.empty(k)
+    for j in range(k):
+        any_struck = any_struck or struck[j]
+        touch = need[j] - (NEAR_SLACK_BLOCKED - NEAR_SLACK) if need[j] < clearance else need[j]
+        touch = min(touch, clearance - margin)
+        lim_tight[j] = need[j] * need[j] + allow
+        lim_touch[j] = touch * touch + allow
+    lo_x, hi_x, lo_y, hi_y = np.inf, -np.inf, np.inf, -np.inf
+    for i in range(M):
+        lo_x, hi_x = min(lo_x, pts[i, 0]), max(hi_x, pts[i, 0])
+        lo_y, hi_y = min(lo_y, pts[i, 1]), max(hi_y, pts[i, 1])
+    reach = FAR * clearance + math.sqrt(allow)  # no farther obstacle matters here
+    look = np.empty(k, dtype=np.bool_)
+    for j in range(k):
+        look[j] = (
+            lo_x - reach <= obs[j, 0] <= hi_x + reach and lo_y - reach <= obs[j, 1] <= hi_y + reach
+        )
+    low = np.inf
+    tight_s = blocked_s = np.inf
+    for i in range(M):
+        near_goal = any_struck and math.hypot(pts[i, 0] - gx, pts[i, 1] - gy) < clearance
+        for j in range(k):
+            if not look[j] or (near_goal and struck[j]):
+                continue
+            dx, dy = pts[i, 0] - obs[j, 0], pts[i, 1] - obs[j, 1]
+            d = dx * dx + dy * dy
+            if d < low:
+                low = d
+            if d < lim_tight[j] and tight_s == np.inf:
+                tight_s = s[i]
+            if d < lim_touch[j] and blocked_s == np.inf:
+                blocked_s = s[i]
+    low -= allow
+    dmin = math.sqrt(max(low, 0.0)) if low < np.inf else np.inf
+    if dmin >= FAR * clearance:
+        dmin = np.inf
+    return tight_s == np.inf, dmin, tight_s, blocked_s
 
 
 def kernel_params(cfg) -> tuple[np.ndarray, np.ndarray]:
     """The float and integer parameter vectors of :func:`plan` for a BezierConfig."""
-    fp = np.zeros(9)
-    fp[F_AHEAD_BASE], fp[F_AHEAD_GAIN], fp[F_AHEAD_FRAC] = (
-        cfg.ahead_base, cfg.ahead_gain, cfg.ahead_max_fraction,
-    )  # fmt: skip
-    fp[F_REV_EPS], fp[F_CORRIDOR], fp[F_CLEARANCE] = (
-        cfg.reverse_speed_eps, cfg.corridor, cfg.clearance,
-    )  # fmt: skip
-    fp[F_BEHIND], fp[F_BEHIND_FRAC], fp[F_REPAIR_MARGIN] = (
-        cfg.behind_distance, cfg.behind_max_fraction, cfg.repair_margin,
-    )  # fmt: skip
-    ip = np.zeros(5, dtype=np.int64)
-    ip[I_MAX_OBS] = cfg.max_obstacles
-    ip[I_HEADING] = int(cfg.use_goal_heading)
-    ip[I_REVERSE] = int(cfg.allow_reverse)
-    ip[I_ITERS] = cfg.max_repair_iters if cfg.repair else 0
-    ip[I_INSERT] = cfg.max_inserted if cfg.repair else 0
+    xl, yl, cut = cfg.field.limits
+    fp = np.array(
+        [
+            cfg.ahead_base,
+            cfg.ahead_gain,
+            cfg.ahead_max_fraction,
+            cfg.behind_distance,
+            cfg.behind_max_fraction,
+            cfg.corridor,
+            cfg.obstacle_offset,
+            cfg.clearance,
+            cfg.margin,
+            cfg.repair_margin,
+            cfg.free_start_speed,
+            cfg.face_hysteresis,
+            cfg.face_speed_cost,
+            cfg.strike_radius,
+            xl,
+            yl,
+            cut,
+        ]
+    )
+    ip = np.array(
+        [
+            int(cfg.use_goal_heading),
+            int(cfg.straight_end),
+            cfg.max_obstacles,
+            cfg.max_repair_iters if cfg.repair else 0,
+            int(cfg.allow_reverse),
+            cfg.run_in_points,
+        ],
+        dtype=np.int64,
+    )
     for a in (fp, ip):
         a.setflags(write=False)
     return fp, ip
+
+
+@lru_cache(maxsize=16)
+def basis_stacks(lams: tuple[float, ...], m: int, N: int) -> np.ndarray:
+    """(3, L, N, N, m): each λ's basis rows, d/dt and d²/dt² by order < N, zero-padded."""
+    out = np.zeros((3, len(lams), N, N, m))
+    t = np.linspace(0.0, 1.0, m)
+    for li, lam in enumerate(lams):
+        for n in range(2, N):
+            for a, mat in enumerate(bernstein_like_derivatives(n, t, lam)):
+                out[a, li, n, : n + 1] = mat.T
+    out.setflags(write=False)
+    return out
+
+
+def _lam_rows(lams: np.ndarray) -> tuple[tuple[float, ...], np.ndarray]:
+    """The distinct λ values and each robot's index among them."""
+    first = float(lams[0]) if lams.shape[0] else 0.0
+    if not (lams != first).any():
+        return (first,), _zeros(lams.shape[0])
+    values = tuple(dict.fromkeys(lams.tolist()))
+    return values, np.array([values.index(x) for x in lams.tolist()], dtype=np.int64)
+
+
+@lru_cache(maxsize=16)
+def _zeros(B: int) -> np.ndarray:
+    out = np.zeros(B, dtype=np.int64)
+    out.setflags(write=False)
+    return out
+
+
+def plan_compiled(planner, req, lams: np.ndarray) -> PathBatch:
+    """The kernel for a validated request; lams (B,) each robot's λ."""
+    cfg = planner.config
+    B = len(req)
+    cached = planner.__dict__.get("_kernel")
+    if cached is None:  # the config is frozen: build these once
+        from .bezier_planner import polygon_width
+
+        m = cfg.num_points
+        cached = planner.__dict__["_kernel"] = (
+            *kernel_params(cfg),
+            m,
+            m + cfg.run_in_points,
+            polygon_width(cfg),
+        )
+    fp, ip, m, M, N = cached
+    values, rows = _lam_rows(lams)
+    stacks = basis_stacks(values, m, N + 1)
+    points, trio = np.empty((B, M, 2)), np.empty((3, B, M))
+    per, ints, ctrl = np.empty((4, B)), np.empty((5, B), dtype=np.int64), np.empty((B, N, 2))
+    c = np.ascontiguousarray
+    plan(
+        c(req.starts),
+        c(req.goals),
+        c(req.obstacles),
+        c(req.run_in),
+        c(req.faces, dtype=np.int64),
+        rows,
+        stacks,
+        fp,
+        ip,
+        points,
+        trio,
+        per,
+        ints,
+        ctrl,
+    )
+    return PathBatch(
+        points=points,
+        s=trio[0],
+        curvature=trio[1],
+        heading=trio[2],
+        goal=req.goals,
+        clear=ints[0].astype(bool),
+        repaired=ints[1].astype(bool),
+        min_clearance=per[0],
+        tight_s=per[1],
+        blocked_s=per[2],
+        run_in_s=per[3],
+        face=ints[2],
+        count=ints[3],
+        order=ints[4],
+        control_points=ctrl,
+        clearance=cfg.clearance,
+        lam=values[0] if len(values) == 1 else None,
+        planner=planner.name,
+    )

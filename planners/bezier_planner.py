@@ -1,95 +1,93 @@
-"""The paper's planner: obstacles as Bézier control points (§3-§5), plus a clearance repair.
+"""The paper's planner: obstacles as Bézier control points (§3-§5), with a clearance repair.
 
-Control polygon, in order: the robot P0, a virtual point ahead of its velocity (distance
-grows with speed), the obstacles that stand near the way to the target (sorted along
-it), a virtual point behind the target (sets the hitting angle), the target. The order
-of the curve is the number of points minus one; the paper's Fig. 2 is robot, virtual
-point, two obstacles, ball (no hitting-angle point).
+The control polygon, in order (paper §3-§4):
 
-The paper says the curve "avoids obstacles automatically". It does not: an obstacle used
-as a control point pulls the curve towards itself, and obstacles not on the chord are not
-considered at all. So every path is checked against every obstacle and, if it comes
-closer than the clearance, the polygon is repaired with a fixed number of passes
-(``max_repair_iters``) applied to all robots at once: the worst-violated obstacle of each
-robot pushes the movable control points (obstacle points and an inserted point) by the
-least-norm displacement that moves the closest curve sample out to the clearance (exact
-to first order, the curve being linear in its control points). When the movable points
-have too little weight there, one offset point is inserted instead (first pass only).
-``Path.clear`` says whether that worked.
+- P0, the robot;
+- P1, a virtual point ahead of the robot on the face it drives (``ahead_base`` +
+  ``ahead_gain`` x speed away), so the curve leaves along its velocity and turns smoothly;
+- one point per obstacle near the way, in the order the way passes them;
+- a virtual point ``behind_distance`` behind the approach end E on the goal heading: the
+  curve arrives on that heading, which is the hitting angle;
+- E, the end of the approach: the goal itself, or the start of a straight run-in of the
+  requested length that ends at the goal (:mod:`planners.approach`).
 
-Clearance is checked on the m curve samples: if every sample is at least d from an
-obstacle, every point of the polyline is at least sqrt(d² - h²/4) from it, h being the
-longest polyline segment. ``min_clearance`` is that lower bound (tight to h²/8d, under a
-millimetre here), so it is never optimistic about the polyline the controller tracks.
+The curve is the classical Bézier curve (``bezier``, eq. 1-3) or the Bernstein-like one
+with shape parameter λ (``bezier_like``, eq. 17-18) of that polygon.
 
-Everything is batched over robots with fixed-shape arrays: padded control polygons
-(B, 3, N) with coordinates as rows and a third row of ones (the basis sums to 1, so one
-matmul of [-2x, -2y, x² + y²] of the obstacles with the samples gives all squared
-distances, reduced along contiguous rows), per-robot curve orders (and, planning
-jointly, per-robot λ) gathered from cached basis stacks, and masks instead of per-robot
-loops. That numpy code is the reference; with numba (``accel.enabled()``) the same
-algorithm runs compiled, robot by robot (``bezier_kernel``), and tests hold the two equal.
+The paper says the curve "avoids obstacles automatically". Placed where the obstacle
+stands, a control point pulls the curve towards it, so it does not (measured: the
+repaired paper polygon left a robot shuffling on the spot between two obstacles). Here an
+obstacle's control point stands ``obstacle_offset`` clearances from the obstacle, on the
+side the way passes it: the curve is pushed away from the obstacle instead
+(``obstacle_offset = 0`` is the paper's own placement). Obstacles "near the way" are those
+within ``corridor`` of the curve the polygon has without them. Every path is then checked
+against every obstacle (:mod:`planners.clearance`) and, where it comes too close, repaired
+in ``max_repair_iters`` passes: each offending obstacle pushes its own control point
+outwards by what the curve lacks there, divided by that point's basis weight at the
+closest sample (the curve is linear in its control points); one not yet in the polygon is
+added to it first, up to ``max_obstacles`` obstacle points. Control points other than the
+robot are kept on the field, so the curve (inside their convex hull: both bases are
+non-negative and sum to 1) stays on it. ``Path.clear`` says whether it all worked.
+
+This module is the reference: plain numpy, one robot at a time, written to be read. With
+numba (``accel.enabled()``) the same algorithm runs compiled (``bezier_kernel``), and
+tests hold the two to each other.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
 from functools import lru_cache
 
 import numpy as np
 
 from . import accel
-from .base import ClearanceConfig, Planner
+from . import clearance as rules
+from .approach import choose_face, free_behind, run_in_end
+from .base import ClearanceConfig, Planner, Request
 from .bezier import bernstein_like_derivatives, check_lambda
-from .path import PathBatch
-
-# Squared distance added for obstacles the repair must ignore (near an end point).
-_IGNORE = 1e30
-# The worst sample is pushed this many times its deficit: its neighbours move less and the
-# closest point shifts, so an exact first-order step usually falls short.
-_OVERSHOOT = 1.6
-# Least basis weight (norm over the movable points) that may push; below it, insert.
-_MIN_WEIGHT2 = 0.15**2
+from .field import clamp_point
+from .path import PathBatch, empty_batch
+from .polyline import run_in_points
+from .tuning import MIN_PUSH_WEIGHT, OVERSHOOT, STEP_LIMIT
 
 
 @dataclasses.dataclass(frozen=True)
 class BezierConfig(ClearanceConfig):
-    """Parameters of the Bézier planner (metres and seconds; any unit if used consistently).
+    """Parameters of the Bézier planner (metres and seconds).
 
     ahead_base + ahead_gain·|v| is the distance of the virtual point ahead of the robot
-    (ahead_gain in seconds), capped at ahead_max_fraction of the start-goal distance.
+    (ahead_gain in seconds), capped at ahead_max_fraction of the distance to E.
     behind_distance (capped at behind_max_fraction of that distance) places the virtual
-    point behind the target; use_goal_heading=False drops it (the paper's Fig. 2).
-    Obstacles within ``corridor`` of the start-goal segment become control points (at most
-    max_obstacles, the closest to the segment). allow_reverse: a robot at rest may leave
-    backwards when the target is behind it (the robot is symmetric).
-    The repair runs max_repair_iters push passes on all robots at once and may insert at
-    most max_inserted (0 or 1) offset point, in the first pass; repair_margin is added to
-    the clearance it aims for.
+    point behind E; use_goal_heading=False drops it (the paper's Fig. 2). Obstacles within
+    ``corridor`` of the curve without them become control points (at most max_obstacles,
+    the closest), obstacle_offset clearances from the obstacle. The repair runs at most
+    max_repair_iters passes, aiming repair_margin beyond the clearance; for a robot slower
+    than free_start_speed (m/s) it may also turn the point ahead (the robot turns on the
+    spot to set off that way).
     """
 
     ahead_base: float = 0.05
     ahead_gain: float = 0.15
     ahead_max_fraction: float = 0.4
-    behind_distance: float = 0.10
-    behind_max_fraction: float = 0.4
+    behind_distance: float = 0.40
+    behind_max_fraction: float = 0.6
     use_goal_heading: bool = True
-    corridor: float = 0.25
+    straight_end: bool = False
+    corridor: float = 0.15
     max_obstacles: int = 4
+    obstacle_offset: float = 1.0
     num_points: int = 48
     repair: bool = True
     max_repair_iters: int = 4
-    max_inserted: int = 1
     repair_margin: float = 0.004
-    allow_reverse: bool = True
-    reverse_speed_eps: float = 0.05
+    free_start_speed: float = 0.3
 
     def __post_init__(self) -> None:
         super().__post_init__()
         if self.num_points < 2:
             raise ValueError(f"num_points must be >= 2, got {self.num_points}")
-        if self.max_inserted not in (0, 1):
-            raise ValueError(f"max_inserted must be 0 or 1, got {self.max_inserted}")
 
     @property
     def lam_value(self) -> float:
@@ -111,109 +109,303 @@ class BezierLikeConfig(BezierConfig):
         return self.lam
 
 
-def _width(cfg: BezierConfig, k: int) -> int:
-    """Columns of a padded control polygon with k obstacles: robot, virtual point ahead,
-    up to max_obstacles obstacles, the hitting-angle point, the target, an inserted point."""
-    inserted = cfg.max_inserted if cfg.repair else 0
-    return 3 + int(cfg.use_goal_heading) + min(cfg.max_obstacles, k) + inserted
+def polygon_width(cfg: BezierConfig) -> int:
+    """Most control points a polygon can have: robot, point ahead, obstacle points,
+    hitting-angle point, approach end."""
+    return 3 + int(cfg.use_goal_heading) * (1 + int(cfg.straight_end)) + cfg.max_obstacles
 
 
-@lru_cache(maxsize=64)
-def _stacks(lam: float, m: int, N: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Basis rows per curve order n < N, zero-padded to N (read-only).
-
-    V (N, m, N): values on the uniform grid of m points, and VT (N, N, m) the same
-    transposed; DT (N, N, 2m): [d/dt, d²/dt²] side by side. Gathering them by each
-    robot's order lets one matmul evaluate curves of different orders at once.
-    """
+@lru_cache(maxsize=256)
+def basis(n: int, lam: float, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Basis values, d/dt and d²/dt² (m, n+1) of order n on m uniform samples (read-only)."""
     t = np.linspace(0.0, 1.0, m)
-    V = np.zeros((N, m, N))
-    D = np.zeros((N, 2 * m, N))
-    for n in range(1, N):
-        if lam != 0.0 and n < 2:
-            continue  # the Bernstein-like basis needs n >= 2; such orders never occur
-        b, d1, d2 = bernstein_like_derivatives(n, t, lam)
-        V[n, :, : n + 1] = b
-        D[n, :m, : n + 1] = d1
-        D[n, m:, : n + 1] = d2
-    VT = np.ascontiguousarray(V.transpose(0, 2, 1))
-    DT = np.ascontiguousarray(D.transpose(0, 2, 1))
-    for a in (V, VT, DT):
+    mats = bernstein_like_derivatives(n, t, lam)
+    for a in mats:
         a.setflags(write=False)
-    return V, VT, DT
+    return mats
 
 
-@lru_cache(maxsize=16)
-def _joint_stacks(lams: tuple[float, ...], m: int, N: int) -> tuple[np.ndarray, ...]:
-    """The stacks of _stacks for several λ, stacked on a leading axis (read-only)."""
-    per_lam = [_stacks(lam, m, N) for lam in lams]
-    out = tuple(np.stack([st[i] for st in per_lam]) for i in range(3))
-    for a in out:
-        a.setflags(write=False)
+def _evaluate(P: np.ndarray, lam: float, m: int, start: np.ndarray) -> np.ndarray:
+    """Curve samples (m, 2) of polygon P; exactly the start when the polygon has no size."""
+    if not np.any(P[0] != P):
+        return np.repeat(start[None], m, axis=0)
+    return basis(P.shape[0] - 1, lam, m)[0] @ P
+
+
+def passing_sides(
+    curve: np.ndarray,
+    idx: np.ndarray,
+    obs: np.ndarray,
+    clearance: float,
+    limits: tuple[float, float, float],
+) -> np.ndarray:
+    """For each obstacle, the unit normal of the curve at its closest sample pointing to
+    the side the curve passes it on, (k, 2).
+
+    An obstacle beside the curve is passed on the far side from it. Obstacles closer to
+    each other than two clearances leave no way between them: they are passed together,
+    on the side away from most of them. Where that side has no room for the robot before
+    the field's edge, and the other has, the other is taken.
+    """
+    k, m = obs.shape[0], curve.shape[0]
+    normals = np.empty((k, 2))
+    lean = np.empty(k)  # > 0: the obstacle stands left of the curve
+    for j in range(k):
+        i = int(idx[j])
+        t = curve[min(i + 1, m - 1)] - curve[max(i - 1, 0)]
+        t = t / max(math.hypot(t[0], t[1]), 1e-12)
+        normals[j] = -t[1], t[0]  # left
+        lean[j] = (obs[j] - curve[i]) @ normals[j]
+    group = list(range(k))  # union-find of obstacles too close to pass between
+
+    def root(a: int) -> int:
+        while group[a] != a:
+            a = group[a]
+        return a
+
+    for a in range(k):
+        for b in range(a + 1, k):
+            if math.hypot(*(obs[a] - obs[b])) < 2.0 * clearance:
+                group[root(b)] = root(a)
+    out = np.empty((k, 2))
+    for j in range(k):
+        members = [a for a in range(k) if root(a) == root(j)]
+        side = -1.0 if sum(lean[a] for a in members) >= 0.0 else 1.0  # pass away from them
+        if not _room(obs[j], side * normals[j], clearance, limits) and _room(
+            obs[j], -side * normals[j], clearance, limits
+        ):
+            side = -side
+        out[j] = side * normals[j]
     return out
 
 
-@lru_cache(maxsize=16)
-def _kernel_stacks(lams: tuple[float, ...], m: int, N: int) -> tuple[np.ndarray, np.ndarray]:
-    """VT (L, N, N, m) and DT (L, N, N, 2m) of _stacks for each λ, for the compiled kernel."""
-    VT = np.stack([_stacks(lam, m, N)[1] for lam in lams])
-    DT = np.stack([_stacks(lam, m, N)[2] for lam in lams])
-    for a in (VT, DT):
-        a.setflags(write=False)
-    return VT, DT
+def _room(o: np.ndarray, n: np.ndarray, clearance: float, limits) -> bool:
+    """Whether a robot centre can pass an obstacle at o on the side n, inside the field."""
+    q = o + clearance * n
+    return clamp_point(q[0], q[1], limits) == (q[0], q[1])
 
 
-@lru_cache(maxsize=64)
-def _lam_rows(parts: tuple[tuple[float, int], ...]) -> tuple[tuple[float, ...], np.ndarray]:
-    """For requests' (λ, robots): the distinct λ values and each robot's index among them."""
-    lams = tuple(dict.fromkeys(lam for lam, _ in parts))
-    rows = np.concatenate([np.full(n, lams.index(lam), dtype=np.intp) for lam, n in parts])
-    rows.setflags(write=False)
-    return lams, rows
+def around(points: np.ndarray, obstacles: np.ndarray, reach: float) -> np.ndarray:
+    """(k,) which obstacles lie within ``reach`` of the samples' bounding box (the others
+    are farther than that from every sample)."""
+    lo, hi = points.min(0) - reach, points.max(0) + reach
+    return ((obstacles >= lo) & (obstacles <= hi)).all(1)
 
 
-@lru_cache(maxsize=8)
-def _zeros_intp(B: int) -> np.ndarray:
-    out = np.zeros(B, dtype=np.intp)
-    out.setflags(write=False)
-    return out
+def _closest(points: np.ndarray, obstacles: np.ndarray, mask: np.ndarray):
+    """Each obstacle's closest checked sample: index (k,) and squared distance (k,)."""
+    d2 = ((points[:, None, :] - obstacles[None, :, :]) ** 2).sum(-1)
+    d2 = np.where(mask, d2, np.inf)
+    idx = d2.argmin(0)
+    return idx, d2[idx, np.arange(obstacles.shape[0])]
 
 
-@lru_cache(maxsize=64)
-def _indices(B: int, N: int, m: int, k: int) -> tuple[np.ndarray, ...]:
-    """Index helpers for a batch shape (read-only): rows, polygon columns, flat offsets."""
-    out = (
-        np.arange(B),
-        np.arange(B)[:, None],
-        np.arange(N),
-        np.arange(N) >= 2,
-        np.arange(B * k).reshape(B, k) * m,  # d2.reshape(-1)[i + this]: d2 is (B, k, m)
-        np.arange(B)[:, None] * k,  # (B, k) arrays, flat
-        np.arange(B)[:, None] * m,  # (B, m) arrays, flat
-        np.arange(B)[:, None] * (3 * m),  # samples (B, 3, m), flat
+def plan_one(cfg: BezierConfig, lam: float, start, goal, run_in: float, hint: int, obs):
+    """One robot's path as a dict of PathBatch row arrays (see :func:`_plan_reference`)."""
+    m, R = cfg.num_points, cfg.clearance
+    limits = cfg.field.limits
+    x0, y0, th, v = (float(a) for a in start)
+    gx, gy = clamp_point(float(goal[0]), float(goal[1]), limits)
+    gth = float(goal[2])
+    G = np.array([gx, gy])
+    struck_r = cfg.strike_radius if run_in > 0.0 else 0.0
+    ex, ey, length, direct = run_in_end(
+        x0, y0, th, v, gx, gy, gth, run_in, limits, obs, R, struck_r
     )
-    for a in out:
-        a.setflags(write=False)
-    return out
+    face = choose_face(
+        th,
+        v,
+        x0,
+        y0,
+        ex,
+        ey,
+        gth,
+        hint,
+        obs,
+        R,
+        cfg.face_hysteresis,
+        cfg.face_speed_cost,
+        cfg.allow_reverse,
+        gx,
+        gy,
+        struck_r,
+    )
+
+    # --- the polygon without obstacles: robot, point ahead, point behind, E
+    P0, E = np.array([x0, y0]), np.array([ex, ey])
+    dist = math.hypot(ex - x0, ey - y0)
+    d_ahead = min(cfg.ahead_base + cfg.ahead_gain * abs(v), cfg.ahead_max_fraction * dist)
+    ahead = clamp_point(
+        x0 + face * d_ahead * math.cos(th), y0 + face * d_ahead * math.sin(th), limits
+    )
+    head = [P0, np.array(ahead)]
+    tail = [E]
+    if direct:  # in the run-in's funnel: straight onto the line (a degenerate polygon)
+        head = [P0, 0.5 * (P0 + E)]
+    elif cfg.use_goal_heading:
+        d_b = min(cfg.behind_distance, cfg.behind_max_fraction * dist)
+        # like the run-in, the hitting-angle point stays clear of obstacles behind E
+        d_b = max(free_behind(ex, ey, gth, d_b, obs, R - cfg.margin, struck_r), 0.25 * d_b)
+        behind = [
+            np.array(
+                clamp_point(ex - f * d_b * math.cos(gth), ey - f * d_b * math.sin(gth), limits)
+            )
+            for f in ((2.0, 1.0) if cfg.straight_end else (1.0,))
+        ]
+        tail = [*behind, E]
+    need, struck = rules.required(P0, G, obs, R, run_in > 0.0, cfg.strike_radius)
+    free_start = abs(v) < cfg.free_start_speed  # it can still turn on the spot
+
+    # --- obstacles near the way become control points, in the order the way passes them
+    members: list[tuple[int, np.ndarray]] = []  # (obstacle, its control point)
+    k = obs.shape[0]
+    sides = np.zeros((k, 2))  # the way each obstacle's point pushes the curve (unit)
+    if k and not direct:
+        ref = _evaluate(np.array(head + tail), lam, m, P0)
+        idx, d2 = _closest(ref, obs, rules.checked(ref, G, struck, R))
+        # only obstacles round the way matter here (the kernel looks at no others)
+        seen = np.flatnonzero(around(ref, obs, cfg.corridor + R))
+        sides[seen] = passing_sides(ref, idx[seen], obs[seen], R, limits)
+        d2[np.setdiff1d(np.arange(k), seen)] = np.inf
+        near = [j for j in range(k) if d2[j] < cfg.corridor**2 and need[j] == R]
+        near = sorted(near, key=lambda j: (d2[j], j))[: cfg.max_obstacles]
+        for j in sorted(near, key=lambda j: (idx[j], j)):
+            q = obs[j] + cfg.obstacle_offset * R * sides[j]
+            members.append((j, np.array(clamp_point(q[0], q[1], limits))))
+
+    def polygon() -> np.ndarray:
+        return np.array(head + [q for _, q in members] + tail)
+
+    # --- repair: each offending obstacle pushes its own control point outwards
+    P = polygon()
+    pts = _evaluate(P, lam, m, P0)
+    repaired = False
+    for it in range(cfg.max_repair_iters if (cfg.repair and k and not direct) else 0):
+        h = np.hypot(*np.diff(pts, axis=0).T)
+        allow = 0.25 * float(h.max()) ** 2
+        idx, d2 = _closest(pts, obs, rules.checked(pts, G, struck, R))
+        bad = [j for j in range(k) if d2[j] < need[j] ** 2 + allow]
+        if it == 0:
+            repaired = bool(bad)
+        if not bad:
+            break
+        owned = [j for j, _ in members]
+        for j in bad:  # newcomers first: the pushes below use the final polygon's weights
+            if j not in owned and len(members) < cfg.max_obstacles and need[j] == R:
+                pos = sum(1 for jj, _ in members if idx[jj] <= idx[j])
+                members.insert(pos, (j, pts[idx[j]].copy()))
+                owned.insert(pos, j)
+        W = basis(len(head) + len(members) + len(tail) - 1, lam, m)[0]
+        changed = False
+        turn = np.zeros(2)  # pushes on the point ahead, from obstacles near the start
+        slots = {j: slot for slot, (j, _) in enumerate(members)}
+        for j in bad:
+            i = int(idx[j])
+            slot = slots.get(j)
+            w = 0.0 if slot is None else W[i, len(head) + slot]
+            lack = math.sqrt(need[j] ** 2 + allow) + cfg.repair_margin - math.sqrt(d2[j])
+            if free_start and W[i, 1] > w:
+                turn += OVERSHOOT * lack / W[i, 1] * sides[j]
+                continue  # the start's direction decides there: turn it instead
+            if slot is None or w < MIN_PUSH_WEIGHT:
+                continue  # no point of its own, or one that hardly moves the curve there
+            step = min(OVERSHOOT * lack / w, STEP_LIMIT * R)
+            q = members[slot][1] + step * sides[j]
+            members[slot] = (j, np.array(clamp_point(q[0], q[1], limits)))
+            changed = True
+        if turn @ turn > 0.0:  # a robot nearly at rest may set off another way
+            a = head[1] + turn
+            d = math.hypot(a[0] - x0, a[1] - y0)
+            if d > 1e-9:
+                head[1] = np.array(
+                    clamp_point(
+                        x0 + d_ahead * (a[0] - x0) / d, y0 + d_ahead * (a[1] - y0) / d, limits
+                    )
+                )
+                changed = True
+        P = polygon()
+        pts = _evaluate(P, lam, m, P0)
+        if not changed:
+            break  # nothing a pass can still change (e.g. an obstacle on E)
+
+    # --- the finished path: approach curve, run-in, geometry, clearance report
+    n = P.shape[0] - 1
+    if np.any(P[0] != P):
+        _, D1, D2 = basis(n, lam, m)
+        d1, d2v = D1 @ P, D2 @ P
+    else:
+        d1 = d2v = np.zeros((m, 2))
+    sp2 = (d1 * d1).sum(1)
+    cross = d1[:, 0] * d2v[:, 1] - d1[:, 1] * d2v[:, 0]
+    kap = np.divide(cross, sp2 * np.sqrt(sp2), out=np.zeros(m), where=sp2 > 1e-200)
+    # where the curve stands still it leaves along P''; no length at all: the goal heading
+    tan = np.where((sp2 < 1e-24)[:, None], d2v, d1)
+    heading = np.arctan2(tan[:, 1], tan[:, 0])
+    heading[np.hypot(tan[:, 0], tan[:, 1]) < 1e-12] = gth
+    run = run_in_points(ex, ey, G, length, cfg.run_in_points)
+    points = np.vstack([pts, run])
+    curvature = np.concatenate([kap, np.zeros(run.shape[0])])
+    headings = np.concatenate([heading, np.full(run.shape[0], math.atan2(gy - ey, gx - ex))])
+    seg = np.hypot(*np.diff(points, axis=0).T)
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    clear, dmin, tight, blocked = rules.report(points, s, obs, need, struck, G, R, cfg.margin)
+    run_at = 0.0 if direct else (float(s[m - 1]) if run.shape[0] else math.inf)
+    return dict(
+        points=points,
+        s=s,
+        curvature=curvature,
+        heading=headings,
+        clear=clear,
+        repaired=repaired,
+        min_clearance=dmin,
+        tight_s=tight,
+        blocked_s=blocked,
+        face=face,
+        run_in_s=run_at,
+        control_points=P,
+        order=n,
+    )
 
 
-def _measure(pts: np.ndarray, OA: np.ndarray, flat_km: np.ndarray):
-    """For samples pts (B, 3, m) (rows x, y, 1) and obstacles OA (B, k, 3):
-    squared segment lengths h2 (B, m-1), the sampling allowance (B,), squared distances
-    d2 (B, k, m), each obstacle's closest sample ia (B, k) and its squared distance dj2."""
-    x, y = pts[:, 0], pts[:, 1]
-    hx = x[:, 1:] - x[:, :-1]
-    hy = y[:, 1:] - y[:, :-1]
-    h2 = hx * hx
-    h2 += hy * hy
-    allow = 0.25 * h2.max(1)  # polyline >= sqrt(d² - h²/4) when every sample is >= d
-    d2 = OA @ pts  # |o|² - 2 o·p
-    pp = x * x
-    pp += y * y
-    d2 += pp[:, None, :]
-    ia = d2.argmin(2)
-    dj2 = d2.reshape(-1)[ia + flat_km]
-    return h2, allow, ia, dj2
+def _plan_reference(cfg: BezierConfig, lams: np.ndarray, req: Request, name: str) -> PathBatch:
+    """Every robot of the request through :func:`plan_one`; lams (B,) each robot's λ."""
+    B = len(req)
+    M = cfg.num_points + cfg.run_in_points
+    N = polygon_width(cfg)
+    out = empty_batch(
+        B, M, goal=req.goals, control_points=np.zeros((B, N, 2)), order=np.zeros(B, dtype=np.intp)
+    )
+    for b in range(B):
+        row = plan_one(
+            cfg,
+            float(lams[b]),
+            req.starts[b],
+            req.goals[b],
+            float(req.run_in[b]),
+            int(req.faces[b]),
+            req.obstacles[b],
+        )
+        c = row["points"].shape[0]
+        for key in ("points", "s", "heading"):
+            out[key][b, :c], out[key][b, c:] = row[key], row[key][-1]
+        out["curvature"][b, :c] = row["curvature"]
+        out["count"][b] = c
+        for key in (
+            "clear",
+            "repaired",
+            "min_clearance",
+            "tight_s",
+            "blocked_s",
+            "face",
+            "run_in_s",
+            "order",
+        ):
+            out[key][b] = row[key]
+        cp = row["control_points"]
+        out["control_points"][b, : cp.shape[0]] = cp
+        out["control_points"][b, cp.shape[0] :] = cp[-1]
+    lam = float(lams[0]) if B and np.all(lams == lams[0]) else None
+    return PathBatch(**out, clearance=cfg.clearance, lam=lam, planner=name)
 
 
 class BezierPlanner(Planner):
@@ -222,88 +414,8 @@ class BezierPlanner(Planner):
     name = "bezier"
     Config = BezierConfig
 
-    # ------------------------------------------------------------------ polygon
-    def _polygon(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray):
-        """Padded polygons (B, 3, N) (rows x, y, 1), orders (B,), squared chord (B,).
-
-        Also returns the obstacle matrix OA (B, k, 3) = [-2x, -2y, x² + y²]; for
-        obstacles within the clearance of an end point (no interior change can clear
-        them), a (B, k) penalty the repair adds to their distances, or None.
-        """
-        cfg = self.config
-        B, k = starts.shape[0], obs.shape[1]
-        K = min(cfg.max_obstacles, k)
-        hp = 1 if cfg.use_goal_heading else 0
-        N = _width(cfg, k)
-        rows, r2 = _indices(B, N, cfg.num_points, k)[:2]
-        p0x, p0y, th, v = starts.T
-        gx, gy, gth = goals.T
-        chx = gx - p0x
-        chy = gy - p0y
-        dd = chx * chx
-        dd += chy * chy
-        dist = np.sqrt(dd)
-        hx, hy = np.cos(th), np.sin(th)
-        # Leave along the velocity; at rest a symmetric robot may leave backwards.
-        av = np.abs(v)
-        d_ahead = np.minimum(cfg.ahead_base + cfg.ahead_gain * av, cfg.ahead_max_fraction * dist)
-        if cfg.allow_reverse:
-            rev = np.where(av < cfg.reverse_speed_eps, hx * chx + hy * chy < 0, v < 0)
-        else:
-            rev = v < 0
-        np.negative(d_ahead, out=d_ahead, where=rev)
-        ctrl = np.empty((B, 3, N))
-        cx, cy = ctrl[:, 0], ctrl[:, 1]
-        ctrl[:, 2] = 1.0
-        cx[:, 2:] = gx[:, None]
-        cy[:, 2:] = gy[:, None]
-        cx[:, 0] = p0x
-        cy[:, 0] = p0y
-        cx[:, 1] = p0x + d_ahead * hx
-        cy[:, 1] = p0y + d_ahead * hy
-        nv = 0
-        OA = ignored = None
-        if k:
-            ox, oy = obs[..., 0], obs[..., 1]
-            relx = ox - p0x[:, None]
-            rely = oy - p0y[:, None]
-            ccx, ccy = chx[:, None], chy[:, None]
-            # Along the chord and across it, both scaled by |chord| (compared likewise).
-            proj = relx * ccx + rely * ccy
-            lat = np.abs(relx * ccy - rely * ccx)
-            on_way = (proj > 0) & (proj < dd[:, None]) & (lat < cfg.corridor * dist[:, None])
-            if 0 < K < k and (on_way.sum(1) > K).any():
-                # keep the K closest to the chord
-                key = np.where(on_way, lat, np.inf)
-                on_way &= key <= np.sort(key, axis=1)[:, K - 1 : K]
-            pick = np.argsort(np.where(on_way, proj, np.inf), axis=1, kind="stable")[:, :K]
-            valid = on_way[r2, pick]
-            nv = valid.sum(1)
-            cx[:, 2 : 2 + K] = np.where(valid, ox[r2, pick], ccx + p0x[:, None])
-            cy[:, 2 : 2 + K] = np.where(valid, oy[r2, pick], ccy + p0y[:, None])
-            R2 = cfg.clearance**2
-            dgx, dgy = relx - ccx, rely - ccy
-            near = (relx * relx + rely * rely < R2) | (dgx * dgx + dgy * dgy < R2)
-            # The repair ignores them; distances stay exact for the report.
-            ignored = np.where(near, _IGNORE, 0.0) if near.any() else None
-            OA = np.empty((B, k, 3))
-            np.multiply(obs, -2.0, out=OA[..., :2])
-            o2 = OA[..., 2]
-            np.multiply(ox, ox, out=o2)
-            o2 += oy * oy
-        if hp:
-            d_b = np.minimum(cfg.behind_distance, cfg.behind_max_fraction * dist)
-            slot = 2 + nv
-            cx[rows, slot] = gx - d_b * np.cos(gth)
-            cy[rows, slot] = gy - d_b * np.sin(gth)
-        order = np.asarray(2 + hp + nv, dtype=np.intp)
-        if order.ndim == 0:
-            order = np.full(B, order)
-        return ctrl, order, dd, OA, ignored
-
-    # ------------------------------------------------------------------ API
     def joint_key(self) -> tuple | None:
-        """Bézier planners whose configs differ only in λ plan in one vectorised call."""
+        """Bézier planners whose configs differ only in λ plan in one call."""
         key = self.__dict__.get("_joint_key")
         if key is None:  # the config is frozen: build the key once
             fields = dataclasses.asdict(self.config)
@@ -312,259 +424,32 @@ class BezierPlanner(Planner):
         return key
 
     @classmethod
-    def _plan_joint(cls, parts: list) -> list[PathBatch]:
-        """Plan several (planner, starts, goals, obstacles) requests with equal joint keys
-        (and obstacle counts) in one call; one PathBatch per request."""
+    def _plan_joint(cls, parts: list[tuple[Planner, Request]]) -> list[PathBatch]:
+        """Requests of Bézier planners with equal joint keys in one call, a batch each."""
         first = parts[0][0]
-        starts = np.concatenate([p[1] for p in parts])
-        goals = np.concatenate([p[2] for p in parts])
-        obs = np.concatenate([p[3] for p in parts])
-        lams = _lam_rows(tuple((p[0].config.lam_value, len(p[1])) for p in parts))
-        batch = first._plan_arrays(starts, goals, obs, lams)
+        req = Request(*(np.concatenate([getattr(r, f) for _, r in parts]) for f in _REQ_FIELDS))
+        lams = np.concatenate([np.full(len(r), p.config.lam_value) for p, r in parts])
+        batch = first._plan_lams(req, lams)
         out, row = [], 0
-        for planner, s, _, _ in parts:
+        for planner, r in parts:
             out.append(
-                batch.rows(row, row + len(s), lam=planner.config.lam_value, planner=planner.name)
+                batch.rows(row, row + len(r), lam=planner.config.lam_value, planner=planner.name)
             )
-            row += len(s)
+            row += len(r)
         return out
 
-    def _plan_arrays(
-        self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray, lams=None
-    ) -> PathBatch:
-        """lams: None (this planner's λ) or (λ values, (B,) index of each robot's λ)."""
+    def _plan_arrays(self, req: Request) -> PathBatch:
+        return self._plan_lams(req, np.full(len(req), self.config.lam_value))
+
+    def _plan_lams(self, req: Request, lams: np.ndarray) -> PathBatch:
         if accel.enabled():
-            return self._plan_compiled(starts, goals, obs, lams)
-        return self._plan_numpy(starts, goals, obs, lams)
+            from .bezier_kernel import plan_compiled
 
-    def _plan_compiled(
-        self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray, lams=None
-    ) -> PathBatch:
-        """_plan_numpy's algorithm compiled (``bezier_kernel``), robot by robot."""
-        from . import bezier_kernel
-
-        cfg = self.config
-        m = cfg.num_points
-        B, k = starts.shape[0], obs.shape[1]
-        N = _width(cfg, k)
-        if lams is None:
-            lam = cfg.lam_value
-            lam_key, lam_rows = (lam,), _zeros_intp(B)
-        else:
-            lam_key, lam_rows = lams
-            lam = lam_key[0] if len(lam_key) == 1 else None
-        VT, DT = _kernel_stacks(lam_key, m, N)
-        params = self.__dict__.get("_kernel_params")
-        if params is None:  # the config is frozen: build the vectors once
-            params = self.__dict__["_kernel_params"] = bezier_kernel.kernel_params(cfg)
-        # one compiled signature: contiguous inputs (a broadcast or sliced array would
-        # make numba compile the kernel again for its layout)
-        c = np.ascontiguousarray
-        starts, goals, obs = c(starts), c(goals), c(obs)
-        points = np.empty((B, m, 2))
-        s, curv, heading = np.empty((B, m)), np.empty((B, m)), np.empty((B, m))
-        flags = np.empty((B, 2), dtype=bool)
-        dmin = np.empty(B)
-        ctrl = np.empty((B, N, 2))
-        order = np.empty(B, dtype=np.intp)
-        bezier_kernel.plan(
-            starts, goals, obs, lam_rows, VT, DT, *params,
-            points, s, curv, heading, flags, dmin, ctrl, order,
-        )  # fmt: skip
-        return PathBatch(
-            points=points,
-            s=s,
-            curvature=curv,
-            heading=heading,
-            goal=goals,
-            clear=flags[:, 0],
-            repaired=flags[:, 1],
-            min_clearance=dmin,
-            control_points=ctrl,
-            order=order,
-            clearance=cfg.clearance,
-            lam=lam,
-            planner=self.name,
-        )
-
-    def _plan_numpy(
-        self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray, lams=None
-    ) -> PathBatch:
-        """The reference: every robot at once, in fixed-shape numpy arrays."""
-        cfg = self.config
-        m = cfg.num_points
-        B, k = starts.shape[0], obs.shape[1]
-        ctrl, order, dd, OA, ignored = self._polygon(starts, goals, obs)
-        N = ctrl.shape[2]
-        if lams is None or len(lams[0]) == 1:
-            lam = cfg.lam_value if lams is None else lams[0][0]
-            V, VT, DT = _stacks(lam, m, N)
-        else:
-            # one stack per λ: gather [robot's λ, robot's order]
-            lam = None
-            Vj, VTj, DTj = _joint_stacks(lams[0], m, N)
-            li = lams[1]
-            V, VT, DT = _Rows(Vj, li), _Rows(VTj, li), _Rows(DTj, li)
-        rows, _, col, col2, flat_km, rowk, rowm, row3m = _indices(B, N, m, k)
-        R2 = cfg.clearance**2
-        zl = dd == 0.0
-        any_zl = bool(zl.any())
-        pts = ctrl @ VT[order]  # (B, 3, m); the third row is 1 (to an ulp)
-        if any_zl:  # start == goal: exactly zero length (basis rows sum to 1 only to 1 ulp)
-            pts[zl, :2] = starts[zl, :2, None]
-        repaired = np.zeros(B, dtype=bool)
-        if k:
-            h2, allow, ia, dj2 = _measure(pts, OA, flat_km)
-        else:
-            hx = pts[:, 0, 1:] - pts[:, 0, :-1]
-            hy = pts[:, 1, 1:] - pts[:, 1, :-1]
-            h2 = hx * hx + hy * hy
-        iters = cfg.max_repair_iters if (cfg.repair and k) else 0
-        last_fixed = 2 if cfg.use_goal_heading else 1  # P_{n-1} sets the hitting angle
-        movable = col2 & (col <= (order - last_fixed)[:, None])
-        inserted = np.zeros(B, dtype=bool)
-        gap = 0.25 * cfg.clearance
-        P = pts.reshape(-1)
-        for it in range(iters):
-            # Obstacles on an end point cannot be cleared: the repair ignores them.
-            djr = dj2 if ignored is None else dj2 + ignored
-            # The two worst obstacles (by their closest samples), worst first.
-            if k > 1:
-                jj = np.argpartition(djr, 1, axis=1)[:, :2] + rowk
-            else:
-                jj = np.repeat(rowk, 2, axis=1)
-            dw2 = djr.reshape(-1)[jj]  # (B, 2)
-            viol = dw2[:, 0] < R2 + allow
-            if it == 0:
-                repaired = viol
-            if not viol.any():
-                break
-            tgt = np.sqrt(R2 + allow) + cfg.repair_margin
-            dw = np.sqrt(np.maximum(dw2, 1e-24))
-            iw = ia.reshape(-1)[jj]  # their closest samples (B, 2)
-            fx = iw + row3m
-            oj = obs.reshape(-1, 2)[jj]  # (B, 2, 2)
-            ux = (P[fx] - oj[..., 0]) / dw  # unit vectors obstacle -> sample
-            uy = (P[fx + m] - oj[..., 1]) / dw
-            on_curve = dw2 < allow[:, None]
-            if on_curve.any():
-                # The obstacle sits on the curve (within a sample spacing): push sideways.
-                nxt = np.minimum(fx + 1, row3m + (m - 1))
-                prv = np.maximum(fx - 1, row3m)
-                tx, ty = P[nxt] - P[prv], P[nxt + m] - P[prv + m]
-                side = np.where(uy * tx - ux * ty < 0, -1.0, 1.0)
-                side /= np.maximum(np.sqrt(tx * tx + ty * ty), 1e-300)
-                ux = np.where(on_curve, -ty * side, ux)
-                uy = np.where(on_curve, tx * side, uy)
-            W = V[order].reshape(-1, N)[iw + rowm]  # basis weights there (B, 2, N)
-            W *= movable[:, None, :]
-            G = W @ W.transpose(0, 2, 1)  # (B, 2, 2) Gram matrix of the two constraints
-            g11 = G[:, 0, 0]
-            push = viol & (g11 > _MIN_WEIGHT2)
-            ins = viol & ~push & ~inserted if cfg.max_inserted else push & False
-            if not (push.any() or ins.any()):
-                break  # nothing left that a pass could change (e.g. an obstacle at the goal)
-            # Least-norm displacement moving the worst sample out to the target and the
-            # second one (if nearly violated) to the target or not at all, to first order:
-            # a 2 x 2 Gram system solved in closed form.
-            second = push & (dw[:, 1] < tgt + gap) if k > 1 else push & False
-            n1 = np.where(push, (tgt - dw[:, 0]) * _OVERSHOOT, 0.0)
-            n2 = np.where(second, np.maximum(tgt - dw[:, 1], 0.0), 0.0)
-            g12 = np.where(second, G[:, 0, 1] * (ux[:, 0] * ux[:, 1] + uy[:, 0] * uy[:, 1]), 0.0)
-            g22 = np.where(second, G[:, 1, 1] + 1e-4, 1.0)
-            g11 = g11 + 1e-4
-            inv = 1.0 / (g11 * g22 - g12 * g12)
-            l1 = (g22 * n1 - g12 * n2) * inv
-            l2 = (g11 * n2 - g12 * n1) * inv
-            M = np.empty((B, 2, 2))
-            M[:, 0, 0] = l1 * ux[:, 0]
-            M[:, 0, 1] = l2 * ux[:, 1]
-            M[:, 1, 0] = l1 * uy[:, 0]
-            M[:, 1, 1] = l2 * uy[:, 1]
-            delta = M @ W  # (B, 2, N): x and y displacements of the control points
-            # Keep one step bounded when constraints conflict (obstacles too close to pass
-            # between): the next pass re-linearises.
-            big = np.abs(delta).reshape(B, -1).max(1)
-            delta *= np.minimum(1.0, 8.0 * tgt / np.maximum(big, 1e-300))[:, None, None]
-            ctrl[:, :2] += delta
-            if cfg.max_inserted and ins.any():
-                inserted = inserted | ins
-                # One offset point beyond the worst obstacle, on the path's side, between
-                # the control points around its closest sample (a precomputed shuffle).
-                pos = np.floor(iw[:, 0] * (1.0 / (m - 1)) * order).astype(np.intp) + 1
-                pos = np.minimum(np.maximum(pos, 2), order + 1 - last_fixed)
-                pos = np.where(ins, pos, N - 1)  # N - 1 is padding for the others
-                qx = np.where(ins, oj[:, 0, 0] + 2.0 * tgt * ux[:, 0], goals[:, 0])
-                qy = np.where(ins, oj[:, 0, 1] + 2.0 * tgt * uy[:, 0], goals[:, 1])
-                ctrl = np.take_along_axis(ctrl, (col - (col > pos[:, None]))[:, None], 2)
-                ctrl[rows, 0, pos] = qx
-                ctrl[rows, 1, pos] = qy
-                order = order + ins
-                movable = col2 & (col <= (order - last_fixed)[:, None])
-            pts = ctrl @ VT[order]
-            if any_zl:
-                pts[zl, :2] = starts[zl, :2, None]
-            P = pts.reshape(-1)
-            h2, allow, ia, dj2 = _measure(pts, OA, flat_km)
-
-        # Derivatives and curvature once, from the cached derivative rows.
-        der = ctrl @ DT[order]  # (B, 3, 2m): [P', P''] per coordinate row
-        if any_zl:
-            der[zl] = 0.0
-        d1x, d1y = der[:, 0, :m], der[:, 1, :m]
-        d2x, d2y = der[:, 0, m:], der[:, 1, m:]
-        sp2 = d1x * d1x + d1y * d1y
-        kappa = np.zeros((B, m))
-        # Where the curve is stationary (|P'| = 0) the curvature is undefined: 0 there.
-        np.divide(d1x * d2y - d1y * d2x, sp2 * np.sqrt(sp2), out=kappa, where=sp2 > 1e-200)
-        still = sp2 < 1e-24
-        if still.any():
-            # At a stationary point the curve leaves along P''; zero length: goal heading.
-            tx, ty = np.where(still, d2x, d1x), np.where(still, d2y, d1y)
-            heading = np.arctan2(ty, tx)
-            zero = (np.abs(tx) < 1e-12) & (np.abs(ty) < 1e-12)
-            heading = np.where(zero, goals[:, 2:3], heading)
-        else:
-            heading = np.arctan2(d1y, d1x)
-        s = np.empty((B, m))
-        s[:, 0] = 0.0
-        np.cumsum(np.sqrt(h2), axis=1, out=s[:, 1:])
-        if k:
-            # Exact distances of all obstacles. One within the clearance of an end point is
-            # within it of the first or last sample, so such a path is never clear.
-            lb2 = dj2.min(1) - allow
-            clear = lb2 >= R2
-            dmin = np.sqrt(np.maximum(lb2, 0.0))
-        else:
-            clear = np.ones(B, dtype=bool)
-            dmin = np.full(B, np.inf)
-        return PathBatch(
-            points=pts[:, :2].transpose(0, 2, 1).copy(),
-            s=s,
-            curvature=kappa,
-            heading=heading,
-            goal=goals,
-            clear=clear,
-            repaired=repaired,
-            min_clearance=dmin,
-            control_points=ctrl[:, :2].transpose(0, 2, 1),
-            order=order,
-            clearance=cfg.clearance,
-            lam=lam,
-            planner=self.name,
-        )
+            return plan_compiled(self, req, lams)
+        return _plan_reference(self.config, lams, req, self.name)
 
 
-class _Rows:
-    """A joint stack indexed by order alone: ``rows[order]`` is ``stack[λ index, order]``."""
-
-    __slots__ = ("stack", "li")
-
-    def __init__(self, stack: np.ndarray, li: np.ndarray) -> None:
-        self.stack, self.li = stack, li
-
-    def __getitem__(self, order: np.ndarray) -> np.ndarray:
-        return self.stack[self.li, order]
+_REQ_FIELDS = ("starts", "goals", "obstacles", "run_in", "faces")
 
 
 class BezierLikePlanner(BezierPlanner):

@@ -1,7 +1,7 @@
-"""The wheel-speed controller compiled with numba: ``controller``'s arithmetic, robot by robot.
+"""The wheel-speed controller compiled with numba: ``controller.command_one``, line for line.
 
-``controller.WheelSpeedController.command_batch`` holds the reference (vectorised numpy)
-and explains each step; this is the same computation as loops, imported only when
+``controller`` holds the reference (plain floats, one robot at a time) and explains each
+step; this is the same arithmetic as loops, imported only when
 :func:`planners.accel.enabled`. Inputs are already sanitised (finite) by the caller.
 """
 
@@ -12,126 +12,206 @@ import math
 import numba
 import numpy as np
 
-from .controller import HYST_SPEED
-
 # Indices into the parameter vector built by ``controller_params``.
 (
-    F_TWO_A, F_INV_ALAT, F_H_VMAX, F_INV_VMAX, F_SIN_HYST, F_COS_SPIN, F_LA0, F_LA1,
-    F_ACCEL, F_LAT_ACCEL, F_HEADING_GAIN, F_GOAL_TOL, F_HALF_AXLE, F_INV_R, F_MAX_WHEEL,
-) = range(15)  # fmt: skip
+    F_R,
+    F_AXLE,
+    F_WMAX,
+    F_ACCEL,
+    F_ALAT,
+    F_LA0,
+    F_LA1,
+    F_GOAL_TOL,
+    F_HEADING_GAIN,
+    F_SPIN,
+    F_STRIKE_SPIN,
+    F_STOP_MARGIN,
+    F_CREEP,
+    F_LATENCY,
+    F_BRAKE,
+    F_ALIGN,
+) = range(16)
 
-_BIG = np.finfo(np.float64).max
+_jit = numba.njit(cache=True, nogil=True, error_model="numpy")
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy")
-def command(pts, s, kap, goal, hd, poses, v, va2, dt, fp, wheels):
-    """Write wheels (B, 2) [ω_R, ω_L] for paths pts (B, M, 2), s, kap, hd (B, M) (rows
-    padded by repeating their end), goal (B, 3), poses (B, 3), speeds v (B,) and squared
-    arrival speeds va2 (B,)."""
-    B, M = s.shape
-    two_a = fp[F_TWO_A]
-    inv_alat, h_vmax, inv_vmax = fp[F_INV_ALAT], fp[F_H_VMAX], fp[F_INV_VMAX]
-    for b in range(B):
-        x, y, th = poses[b, 0], poses[b, 1], poses[b, 2]
-        vb = v[b]
-        # nearest sampled point, then the lookahead point further along the path
-        near, dbest = 0, np.inf
-        for i in range(M):
-            d = math.hypot(pts[b, i, 0] - x, pts[b, i, 1] - y)
-            if d < dbest:
-                near, dbest = i, d
-        s2_near = s[b, near] * two_a
-        s2_look = s2_near + (abs(vb) * fp[F_LA1] + fp[F_LA0])
-        s2_end = s[b, M - 1] * two_a
-        over = s2_look - s2_end
-        if over > 0.0:  # past the end: aim along the final tangent
-            over *= 1.0 / two_a
-            tx = pts[b, M - 1, 0] + over * math.cos(hd[b, M - 1])
-            ty = pts[b, M - 1, 1] + over * math.sin(hd[b, M - 1])
-        else:
-            look = 0
-            while s[b, look] * two_a < s2_look:
-                look += 1
-            tx, ty = pts[b, look, 0], pts[b, look, 1]
-        # speed profile: min over the samples ahead of v_lim² + 2a·(s - s_near), and
-        # braking to the arrival speed at the end
-        q_min = np.inf
-        for i in range(near, M):
-            k = abs(kap[b, i])
-            q = k * h_vmax + inv_vmax
-            q = 1.0 / max(q * q, k * inv_alat) + s[b, i] * two_a
-            q_min = min(q_min, q)
-        v_des = math.sqrt(min(q_min, s2_end + va2[b]) - s2_near)
-        # forward or backwards, with hysteresis from the measured speed
-        rx, ry = tx - x, ty - y
-        c, sn = math.cos(th), math.sin(th)
-        er, ei = rx * c + ry * sn, ry * c - rx * sn
-        dist = math.hypot(rx, ry)
-        if vb < -HYST_SPEED:
-            ct = fp[F_SIN_HYST]
-        elif vb <= HYST_SPEED:
-            ct = 0.0
-        else:
-            ct = -fp[F_SIN_HYST]
-        sgn = math.copysign(1.0, er - ct * dist)
-        ar, ai = er * sgn, ei * sgn
-        # pure pursuit
-        dc = max(dist, 1e-9)
-        cos_a = ar / dc
-        kappa = (ai + ai) / (dc * dc)
-        drive = cos_a >= fp[F_COS_SPIN]
-        kk = abs(kappa)
-        v_lim = 1.0 / max(math.sqrt(kk * inv_alat), kk * h_vmax + inv_vmax)
-        v_cmd = min(v_des * (cos_a if drive else 0.0), v_lim)
-        v_meas = sgn * vb
-        dv = fp[F_ACCEL] * dt
-        v_cmd = max(min(max(v_cmd, v_meas - dv), v_meas + dv), 0.0)
-        if drive:
-            omega = v_cmd * kappa
-        else:
-            omega = fp[F_HEADING_GAIN] * math.atan2(ai, ar)
-        w_cap = fp[F_LAT_ACCEL] / max(v_cmd, 1e-9)
-        omega = math.copysign(min(abs(omega), w_cap), omega)
-        v_signed = sgn * v_cmd
-        # at the goal: stop and align with the goal heading (either face)
-        to_goal = math.hypot(goal[b, 0] - x, goal[b, 1] - y)
-        if to_goal < fp[F_GOAL_TOL] or s[b, M - 1] <= 1e-12:
-            v_signed = 0.0
-            twice = 2.0 * (goal[b, 2] - th)
-            omega = (0.5 * fp[F_HEADING_GAIN]) * math.atan2(math.sin(twice), math.cos(twice))
-        h, inv_r, w_max = fp[F_HALF_AXLE], fp[F_INV_R], fp[F_MAX_WHEEL]
-        wr = v_signed * inv_r + omega * (h * inv_r)
-        wl = v_signed * inv_r - omega * (h * inv_r)
-        if not (abs(wr) <= w_max and abs(wl) <= w_max):
-            # scale both to the limit (keeps the curvature); never NaN
-            wr = 0.0 if math.isnan(wr) else max(-_BIG, min(_BIG, wr))
-            wl = 0.0 if math.isnan(wl) else max(-_BIG, min(_BIG, wl))
-            peak = max(abs(wr), abs(wl))
-            if peak > w_max:
-                f = w_max / peak
-                wr, wl = wr * f, wl * f
-        wheels[b, 0], wheels[b, 1] = wr, wl
+@_jit
+def _speed_limit(fp, k):
+    k = abs(k)
+    v_wheel = fp[F_WMAX] * fp[F_R] / (1.0 + 0.5 * fp[F_AXLE] * k)
+    return min(math.sqrt(fp[F_ALAT] / k), v_wheel) if k > 0.0 else v_wheel
+
+
+@_jit
+def _command(fp, pts, s, kap, hd, n, goal, face, tight_s, blocked_s, run_in_s, pose, v, w, va, dt):
+    tau = fp[F_LATENCY]
+    th = pose[2] + w * tau
+    mid = pose[2] + 0.5 * w * tau
+    x, y = pose[0] + v * tau * math.cos(mid), pose[1] + v * tau * math.sin(mid)
+    a = fp[F_ACCEL] * fp[F_BRAKE]
+    # projection onto the two segments around the nearest sample
+    near, best = 0, np.inf
+    for i in range(n):
+        d = (pts[i, 0] - x) ** 2 + (pts[i, 1] - y) ** 2
+        if d < best:
+            near, best = i, d
+    best, seg, s_near = np.inf, max(near - 1, 0), s[near]
+    for i in (near - 1, near):
+        if i < 0 or i + 1 >= n:
+            continue
+        ax, ay = pts[i, 0], pts[i, 1]
+        dx, dy = pts[i + 1, 0] - ax, pts[i + 1, 1] - ay
+        dd = dx * dx + dy * dy
+        u = min(max(((x - ax) * dx + (y - ay) * dy) / dd, 0.0), 1.0) if dd > 0 else 0.0
+        e = (ax + u * dx - x) ** 2 + (ay + u * dy - y) ** 2
+        if e < best:
+            best, seg, s_near = e, i, s[i] + u * (s[i + 1] - s[i])
+    s_end = s[n - 1]
+    # the pursued point
+    at = s_near + fp[F_LA0] + fp[F_LA1] * abs(v)
+    if at >= s_end:
+        over = at - s_end
+        tx, ty = (
+            pts[n - 1, 0] + over * math.cos(hd[n - 1]),
+            pts[n - 1, 1] + over * math.sin(hd[n - 1]),
+        )
+    else:
+        i = np.searchsorted(s[:n], at, side="right") - 1
+        i = min(max(i, 0), n - 2)
+        ds = s[i + 1] - s[i]
+        u = (at - s[i]) / ds if ds > 0 else 0.0
+        tx = pts[i, 0] + u * (pts[i + 1, 0] - pts[i, 0])
+        ty = pts[i, 1] + u * (pts[i + 1, 1] - pts[i, 1])
+    # speed profile
+    v_des = math.sqrt(va * va + 2.0 * a * max(s_end - s_near, 0.0))
+    for i in range(seg, n):
+        lim = _speed_limit(fp, kap[i])
+        v_des = min(v_des, math.sqrt(lim * lim + 2.0 * a * max(s[i] - s_near, 0.0)))
+    if blocked_s < np.inf:
+        v_des = min(v_des, math.sqrt(2.0 * a * max(blocked_s - fp[F_STOP_MARGIN] - s_near, 0.0)))
+    if tight_s < np.inf:
+        c = fp[F_CREEP]
+        v_des = min(v_des, math.sqrt(c * c + 2.0 * a * max(tight_s - s_near, 0.0)))
+    lead = th if face > 0 else th + math.pi
+    rx, ry = tx - x, ty - y
+    ar = rx * math.cos(lead) + ry * math.sin(lead)
+    ai = ry * math.cos(lead) - rx * math.sin(lead)
+    dist = max(math.hypot(rx, ry), 1e-9)
+    cos_a = ar / dist
+    kappa = 2.0 * ai / (dist * dist)
+    on_run_in = va > 0.0 and s_near >= run_in_s - fp[F_LA0]
+    spin = fp[F_STRIKE_SPIN] if on_run_in else fp[F_SPIN]
+    if cos_a >= math.cos(spin):
+        shape = cos_a ** fp[F_ALIGN] if on_run_in else cos_a
+        v_cmd = min(v_des * shape, _speed_limit(fp, kappa))
+        omega_of_v = True
+    else:
+        v_cmd = 0.0
+        omega_of_v = False
+    dv = fp[F_ACCEL] * dt
+    v_signed = min(max(face * v_cmd, v - dv), v + dv)
+    u = face * v_signed
+    omega = u * kappa if omega_of_v else fp[F_HEADING_GAIN] * math.atan2(ai, ar)
+    cap = fp[F_ALAT] / max(abs(u), 1e-9)
+    omega = math.copysign(min(abs(omega), cap), omega)
+    to_goal = math.hypot(goal[0] - pose[0], goal[1] - pose[1])
+    near = fp[F_GOAL_TOL] * (1.5 if abs(v) < 0.05 else 1.0)
+    if va <= 0.0 and (to_goal < near or s_end <= 1e-12):
+        v_signed = 0.0
+        twice = 2.0 * (goal[2] - th)
+        omega = 0.5 * fp[F_HEADING_GAIN] * math.atan2(math.sin(twice), math.cos(twice))
+    h = 0.5 * fp[F_AXLE]
+    left, right = (v_signed - h * omega) / fp[F_R], (v_signed + h * omega) / fp[F_R]
+    peak = max(abs(left), abs(right))
+    if peak > fp[F_WMAX]:
+        left, right = left * fp[F_WMAX] / peak, right * fp[F_WMAX] / peak
+    return left, right
+
+
+@_jit
+def command(fp, pts, s, kap, hd, count, goal, face, per, poses, v, w, va, dt, out):
+    """Write out (B, 2) [left, right] for paths pts (B, M, 2), s, kap, hd (B, M) valid up
+    to count[b], goal (B, 3), face (B,), per (3, B) tight_s, blocked_s, run_in_s."""
+    for b in range(pts.shape[0]):
+        out[b, 0], out[b, 1] = _command(
+            fp,
+            pts[b],
+            s[b],
+            kap[b],
+            hd[b],
+            count[b],
+            goal[b],
+            face[b],
+            per[0, b],
+            per[1, b],
+            per[2, b],
+            poses[b],
+            v[b],
+            w[b],
+            va[b],
+            dt,
+        )
 
 
 def controller_params(cfg) -> np.ndarray:
     """The parameter vector of :func:`command` for a ControllerConfig."""
-    vmax = cfg.max_wheel_speed * cfg.wheel_radius
-    h = 0.5 * cfg.axle_length
-    fp = np.zeros(15)
-    fp[F_TWO_A] = 2.0 * cfg.max_accel
-    fp[F_INV_ALAT] = 1.0 / cfg.max_lat_accel
-    fp[F_H_VMAX] = h / vmax
-    fp[F_INV_VMAX] = 1.0 / vmax
-    fp[F_SIN_HYST] = math.sin(cfg.reverse_hysteresis)
-    fp[F_COS_SPIN] = math.cos(cfg.turn_in_place_angle)
-    fp[F_LA0] = 2.0 * cfg.max_accel * cfg.lookahead_base
-    fp[F_LA1] = 2.0 * cfg.max_accel * cfg.lookahead_gain
-    fp[F_ACCEL] = cfg.max_accel
-    fp[F_LAT_ACCEL] = cfg.max_lat_accel
-    fp[F_HEADING_GAIN] = cfg.heading_gain
-    fp[F_GOAL_TOL] = cfg.goal_tolerance
-    fp[F_HALF_AXLE] = h
-    fp[F_INV_R] = 1.0 / cfg.wheel_radius
-    fp[F_MAX_WHEEL] = cfg.max_wheel_speed
+    fp = np.array(
+        [
+            cfg.wheel_radius,
+            cfg.axle_length,
+            cfg.max_wheel_speed,
+            cfg.max_accel,
+            cfg.max_lat_accel,
+            cfg.lookahead_base,
+            cfg.lookahead_gain,
+            cfg.goal_tolerance,
+            cfg.heading_gain,
+            cfg.turn_in_place_angle,
+            cfg.strike_turn_angle,
+            cfg.stop_margin,
+            cfg.creep_speed,
+            cfg.latency,
+            cfg.brake_fraction,
+            cfg.run_in_alignment,
+        ]
+    )
     fp.setflags(write=False)
+    return fp
+
+
+def command_compiled(cfg, st, poses, v, w, va, dt: float) -> np.ndarray:
+    """The kernel for stacked paths (``path.Stacked``) and sanitised measurements."""
+    c = np.ascontiguousarray
+    B, M = st.s.shape
+    count = np.full(B, M, dtype=np.int64)
+    per = np.empty((3, B))
+    per[0], per[1], per[2] = st.tight_s, st.blocked_s, st.run_in_s
+    out = np.empty((B, 2))
+    command(
+        _params(cfg),
+        c(st.points, dtype=np.float64),
+        c(st.s, dtype=np.float64),
+        c(st.curvature, dtype=np.float64),
+        c(st.heading, dtype=np.float64),
+        count,
+        c(st.goal, dtype=np.float64),
+        c(st.face, dtype=np.int64),
+        per,
+        c(poses),
+        c(v),
+        c(w),
+        c(va),
+        dt,
+        out,
+    )
+    return out
+
+
+_CACHE: dict = {}
+
+
+def _params(cfg) -> np.ndarray:
+    fp = _CACHE.get(cfg)
+    if fp is None:
+        fp = _CACHE[cfg] = controller_params(cfg)
     return fp

@@ -9,29 +9,29 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from . import _validate
+from .base import make_request
 from .path import PathBatch
 
 
 def plan_together(requests: Sequence[tuple]) -> list[PathBatch]:
-    """One PathBatch per request (planner, starts (B, 4), goals (B, 3), obstacles (B, k, 2)),
-    in order; requests with equal ``planner.joint_key()`` and k are planned in one call."""
+    """One PathBatch per request (planner, starts (B, 4), goals (B, 3), obstacles (B, k, 2)
+    [, run_in (B,) [, faces (B,)]]), in order; requests with equal ``planner.joint_key()``
+    and k are planned in one call, with exactly the result of planning them apart."""
     out: list[PathBatch | None] = [None] * len(requests)
-    groups: dict[tuple, list[tuple[int, tuple]]] = {}
-    for i, (planner, starts, goals, obstacles) in enumerate(requests):
-        s, g = _validate.batch_arrays(starts, goals)
-        o = _validate.obstacles(obstacles, batch=s.shape[0])
+    groups: dict[tuple, list[tuple[int, object, object]]] = {}
+    for i, (planner, *arrays) in enumerate(requests):
+        req = make_request(*arrays)
         key = planner.joint_key()
-        if key is None or s.shape[0] == 0:
-            out[i] = planner._plan_arrays(s, g, o)
+        if key is None or len(req) == 0:
+            out[i] = planner._plan_arrays(req)
         else:
-            groups.setdefault((key, o.shape[1]), []).append((i, (planner, s, g, o)))
+            groups.setdefault((key, req.obstacles.shape[1]), []).append((i, planner, req))
     for members in groups.values():
         if len(members) == 1:
-            i, (planner, s, g, o) = members[0]
-            out[i] = planner._plan_arrays(s, g, o)
+            i, planner, req = members[0]
+            out[i] = planner._plan_arrays(req)
             continue
-        batches = type(members[0][1][0])._plan_joint([part for _, part in members])
-        for (i, _), batch in zip(members, batches, strict=True):
+        batches = type(members[0][1])._plan_joint([(p, r) for _, p, r in members])
+        for (i, _, _), batch in zip(members, batches, strict=True):
             out[i] = batch
     return out  # type: ignore[return-value]

@@ -1,6 +1,7 @@
 """Differential-drive wheel kinematics (paper eq. 5-11). Units: m, s, rad.
 
-All functions broadcast over numpy arrays, so a whole team converts in one call.
+Wheel order is [left, right] here as everywhere in this package and the simulator (the
+paper's eq. 9-10 write (ω_R, ω_L)). All functions broadcast over numpy arrays.
 """
 
 from __future__ import annotations
@@ -12,20 +13,20 @@ __all__ = ["body_velocity", "unicycle_step", "wheel_speeds", "wrap_angle"]
 
 
 def wheel_speeds(v: ArrayLike, omega: ArrayLike, r: float, L: float) -> tuple:
-    """Eq. 10: body speed v (m/s) and yaw rate ω (rad/s) -> wheel speeds (ω_R, ω_L) in rad/s.
+    """Eq. 10: body speed v (m/s) and yaw rate ω (rad/s) -> wheel speeds (ω_L, ω_R) in rad/s.
 
     r is the wheel radius (m) and L the distance between the wheels (m).
     """
     v = np.asarray(v, dtype=np.float64)
     omega = np.asarray(omega, dtype=np.float64)
     half = 0.5 * L * omega
-    return (v + half) / r, (v - half) / r
+    return (v - half) / r, (v + half) / r
 
 
-def body_velocity(omega_r: ArrayLike, omega_l: ArrayLike, r: float, L: float) -> tuple:
-    """Eq. 7-8: wheel speeds (ω_R, ω_L) in rad/s -> (v in m/s, ω in rad/s)."""
-    omega_r = np.asarray(omega_r, dtype=np.float64)
+def body_velocity(omega_l: ArrayLike, omega_r: ArrayLike, r: float, L: float) -> tuple:
+    """Eq. 7-8: wheel speeds (ω_L, ω_R) in rad/s -> (v in m/s, ω in rad/s)."""
     omega_l = np.asarray(omega_l, dtype=np.float64)
+    omega_r = np.asarray(omega_r, dtype=np.float64)
     return r * (omega_r + omega_l) / 2.0, r * (omega_r - omega_l) / L
 
 

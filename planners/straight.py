@@ -6,8 +6,10 @@ import dataclasses
 
 import numpy as np
 
-from .base import ClearanceConfig, Planner
+from . import approach
+from .base import ClearanceConfig, Planner, Request
 from .path import PathBatch
+from .polyline import finish
 
 
 @dataclasses.dataclass(frozen=True)
@@ -16,48 +18,16 @@ class StraightConfig(ClearanceConfig):
 
 
 class StraightPlanner(Planner):
-    """Straight segment start -> goal (no avoidance; clearance is only reported)."""
+    """Straight segment start -> approach end (no avoidance; clearance is only reported)."""
 
     name = "straight"
     Config = StraightConfig
 
-    def _plan_arrays(self, s: np.ndarray, g: np.ndarray, obs: np.ndarray) -> PathBatch:
-        """Built directly: s = t·length, κ = 0, one heading, clearance to the one segment."""
-        B = s.shape[0]
-        m = max(self.config.num_points, 2)
-        t = np.linspace(0.0, 1.0, m)
-        a = s[:, 0] + 1j * s[:, 1]
-        e = (g[:, 0] + 1j * g[:, 1]) - a  # (B,) the segment
-        z = np.empty((B, m), dtype=np.complex128)
-        np.multiply.outer(e, t, out=z)
-        z += a[:, None]
-        z[:, -1] = g[:, 0] + 1j * g[:, 1]  # exactly the goal
-        length = np.abs(e)
-        heading = np.arctan2(e.imag, e.real)
-        zero = length == 0.0
-        if zero.any():
-            heading[zero] = g[zero, 2]
-        k = obs.shape[1]
-        if k:
-            r = (obs[..., 0] + 1j * obs[..., 1]) - a[:, None]  # (B, k)
-            dd = length * length
-            inv = np.divide(1.0, dd, out=np.zeros(B), where=dd > 0)
-            u = (r * e.conj()[:, None]).real * inv[:, None]
-            np.clip(u, 0.0, 1.0, out=u)
-            dmin = np.abs(r - u * e[:, None]).min(1)
-        else:
-            dmin = np.full(B, np.inf)
+    def _plan_arrays(self, req: Request) -> PathBatch:
         cfg = self.config
-        return PathBatch(
-            points=z.view(np.float64).reshape(B, m, 2),
-            s=length[:, None] * t,
-            curvature=np.zeros((B, m)),
-            heading=np.repeat(heading[:, None], m, axis=1),
-            goal=g.copy(),
-            clear=dmin >= cfg.clearance,
-            repaired=np.zeros(B, dtype=bool),
-            min_clearance=dmin,
-            clearance=cfg.clearance,
-            lam=None,
-            planner=self.name,
+        goals, ends, lengths, faces, direct = approach.prepare(
+            req.starts, req.goals, req.obstacles, req.run_in, req.faces, cfg
         )
+        t = np.linspace(0.0, 1.0, max(cfg.num_points, 2))[:, None]
+        lines = [s[:2] + t * (e[:2] - s[:2]) for s, e in zip(req.starts, ends, strict=True)]
+        return finish(lines, req, goals, ends, lengths, faces, direct, cfg, self.name)

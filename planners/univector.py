@@ -20,8 +20,10 @@ import math
 
 import numpy as np
 
-from .base import ClearanceConfig, Planner
-from .path import PathBatch, resampled_paths_batch
+from . import approach
+from .base import ClearanceConfig, Planner, Request
+from .path import PathBatch
+from .polyline import finish, resample
 
 
 @dataclasses.dataclass(frozen=True)
@@ -129,8 +131,12 @@ class UnivectorPlanner(Planner):
         un = np.abs(u)
         return np.divide(u, un, out=u, where=un > 0), r
 
-    def _plan_arrays(self, starts: np.ndarray, goals: np.ndarray, obs: np.ndarray) -> PathBatch:
+    def _plan_arrays(self, req: Request) -> PathBatch:
         cfg = self.config
+        kept, ends, lengths, faces, direct = approach.prepare(
+            req.starts, req.goals, req.obstacles, req.run_in, req.faces, cfg
+        )
+        starts, goals, obs = req.starts, ends, req.obstacles
         B = starts.shape[0]
         h = cfg.step
         x = starts[:, 0] + 1j * starts[:, 1]
@@ -164,9 +170,8 @@ class UnivectorPlanner(Planner):
             travel = travel + length
             pts[:, i + 1] = x
             count += active
-        return resampled_paths_batch(
-            pts, count, goals, obs, cfg.clearance, self.name, cfg.num_points
-        )
+        lines = resample(pts, count, goals, cfg.num_points)
+        return finish(lines, req, kept, ends, lengths, faces, direct, cfg, self.name)
 
 
 # Every STALL_WINDOW steps, a path that moved less than STALL_FRACTION of the length it

@@ -21,7 +21,8 @@ from mirosot_sim.physics import World
 from mirosot_sim.referee import Referee
 from mirosot_sim.state import TEAMS, WorldState
 from mirosot_sim.team import Team, drive, plan_teams
-from planners import accel
+from mirosot_sim.team.striking import strike_config
+from planners.warmup import warm_up
 
 ProgressFn = Callable[[float, float], None]  # (sim seconds, wall seconds)
 
@@ -60,6 +61,7 @@ class Match:
                 planners[t],
                 params,
                 ctrl,
+                strike_config(lg),
             )
             for t in TEAMS
         }
@@ -72,7 +74,7 @@ class Match:
         self.noise_th = math.radians(lg.match.vision_noise_deg)
         self.wall_seconds = 0.0
         self.referee.start()
-        accel.warm_up()  # compiling is not play: keep it out of the clocks
+        warm_up()  # compiling is not play: keep it out of the clocks
 
     @classmethod
     def from_config(

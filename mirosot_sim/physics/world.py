@@ -15,6 +15,7 @@ import pymunk.batch as pb
 
 from mirosot_sim.config import GRAVITY, LeagueConfig, load_league
 from mirosot_sim.formation import formation_poses
+from mirosot_sim.physics import contacts as contact_log
 from mirosot_sim.physics.batch import BodyIO
 from mirosot_sim.physics.drive import RobotSpec, motor_frame, motor_gain
 from mirosot_sim.pitch import Pitch
@@ -119,16 +120,18 @@ class World:
         bshape.elasticity = lg.ball.wall_restitution
         bshape.friction = lg.ball.contact_friction
         bshape.collision_type = BALL
+        bshape.entity = contact_log.BALL
         space.add(ball, bshape)
 
         robots, wheels, joints = [], [], []
         moment = pymunk.moment_for_box(spec.mass, (spec.size, spec.size))
-        for _ in range(n):
+        for i in range(n):
             body = pymunk.Body(spec.mass, moment)
             shape = pymunk.Poly.create_box(body, (spec.size, spec.size))
             shape.elasticity = spec.elasticity
             shape.friction = spec.contact_friction
             shape.collision_type = ROBOT
+            shape.entity = i  # the contact log's name for it (blue first)
             space.add(body, shape)
             robots.append(body)
         for body in robots:
@@ -150,6 +153,7 @@ class World:
             drag.max_bias = 0.0
             drag.max_force = c * body.mass * GRAVITY
             space.add(drag)
+        contact_log.install(space, contact_log.ContactLog(), BALL, ROBOT)
         self.space, self._ball, self._robots = space, ball, robots
         self._floors, self._joints = wheels, joints
         self._wheel = np.zeros((n, 2))  # actual wheel speeds [left, right], rad/s
@@ -180,6 +184,8 @@ class World:
         self._floor_vel = self._vel[1 + n : 1 + 3 * n].reshape(n, 2, 2)  # [robot, wheel, xy]
         self._cs = np.zeros((n, 2))
         self._gain, self._limit = motor_gain(self.robot, self.dt)
+        self._log = contact_log.log_of(self.space, ROBOT)
+        self.contacts = contact_log.Contacts()
         if self.compiled:
             self._warm_up()
 
@@ -247,24 +253,34 @@ class World:
         self._ball.velocity = (float(vx), float(vy))
         self._refresh()
 
-    def place_robot(self, team: str, index: int, x: float, y: float, theta: float) -> None:
-        """Put a robot at (x, y) m facing θ rad, at rest with its motors stopped."""
+    def place_robot(
+        self, team: str, index: int, x: float, y: float, theta: float, speed: float = 0.0
+    ) -> None:
+        """Put a robot at (x, y) m facing θ rad, moving straight at ``speed`` m/s along θ
+        (negative: backwards) with its wheels turning and commanded to match (0: at rest,
+        motors stopped)."""
         i = self._index(team, index)
-        self._check_finite(f"place_robot {team} {index}", x=x, y=y, theta=theta)
+        self._check_finite(f"place_robot {team} {index}", x=x, y=y, theta=theta, speed=speed)
         if not self.pitch.is_inside_playable(np.array([x, y]), self.robot.size / 2 * 0.999):
             raise ValueError(f"place_robot {team} {index}: ({x}, {y}) is not inside the pitch")
-        self._place(i, float(x), float(y), float(theta))
+        if abs(speed) > self.robot.max_speed:
+            raise ValueError(
+                f"place_robot {team} {index}: speed must be within ±{self.robot.max_speed:g} "
+                f"m/s (the top speed), got {speed!r}"
+            )
+        self._place(i, float(x), float(y), float(theta), float(speed))
         self._refresh()
 
-    def _place(self, i: int, x: float, y: float, theta: float) -> None:
+    def _place(self, i: int, x: float, y: float, theta: float, speed: float = 0.0) -> None:
         body = self._robots[i]
+        vx, vy = speed * math.cos(theta), speed * math.sin(theta)
         body.position, body.angle = (x, y), theta
-        body.velocity, body.angular_velocity = (0.0, 0.0), 0.0
+        body.velocity, body.angular_velocity = (vx, vy), 0.0
         for k in (2 * i, 2 * i + 1):
             self._floors[k].position = body.local_to_world(self._joints[k].anchor_a)
-            self._floors[k].velocity = (0.0, 0.0)
-        self._wheel[i] = 0.0
-        self._cmd[i] = 0.0
+            self._floors[k].velocity = (vx, vy)
+        self._wheel[i] = speed / self.robot.wheel_radius
+        self._cmd[i] = speed / self.robot.wheel_radius
 
     # --- control -----------------------------------------------------------------------
 
@@ -323,11 +339,13 @@ class World:
         """
         if isinstance(frames, bool) or not isinstance(frames, numbers.Integral) or frames < 0:
             raise ValueError(f"frames must be a whole number >= 0, got {frames!r}")
+        self._log.clear()
         for _ in range(int(frames)):
             self._substeps(self.substeps)
-        self.frame += int(frames)
+            self.frame += 1
         self._state = None
         self.t = self.frame * self.control_dt
+        self.contacts = self._log.take()
 
     def _substeps(self, k: int) -> None:
         if self.compiled:
@@ -346,9 +364,11 @@ class World:
         space_step, read, write, dt = self.space.step, self._io.read, self._io.write, self.dt
         fill, snap, vel = kernels.substep_velocities, self._snap, self._vel
         ca, co, cv = self._col_angle, self._col_omega, self._col_vel
+        log, t0 = self._log, self.frame * self.control_dt
         for j in range(k):
             fill(snap, ca, co, cv, dt, rims[j], vel)
             write()
+            log.t = t0 + j * dt
             space_step(dt)
             read()
 
@@ -370,7 +390,9 @@ class World:
         )
         heading = np.zeros(n)
         mul, add = np.multiply, np.add
+        log, t0 = self._log, self.frame * self.control_dt
         for j in range(k):
+            log.t = t0 + j * dt
             # the heading at the end of the substep: the solved velocity then lies along the
             # heading the body ends the step with, so eq. 12 holds exactly in a steady turn
             mul(omega, dt, out=heading)

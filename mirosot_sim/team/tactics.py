@@ -14,6 +14,9 @@ import numpy as np
 from mirosot_sim.config.schema import GRAVITY
 from mirosot_sim.pitch import Pitch
 from mirosot_sim.team.roles import Role
+from mirosot_sim.team.striking import FIELD_MARGIN
+from planners import StrikeConfig, strike_goal
+from planners.field import Field, clamp_point
 
 SQRT_HALF = math.sqrt(0.5)
 
@@ -57,6 +60,59 @@ def wall_normal(x: float, y: float, pitch: Pitch) -> tuple[float, float, float]:
     return best
 
 
+def strike_aim(x: float, y: float, attack: int, pitch: Pitch, strike: StrikeConfig):
+    """The point to strike a ball at (x, y) towards: a point of the goal mouth when the
+    strike fits the pitch, else a metre along :func:`strike_direction`."""
+    th = strike_direction(x, y, attack, pitch, strike)
+    g = 0.6 * pitch.goal_half_width
+    gx, gy = attack * pitch.half_length, min(max(y, -g), g)
+    if abs(math.remainder(th - math.atan2(gy - y, gx - x), 2 * math.pi)) < 1e-9:
+        return gx, gy
+    return x + math.cos(th), y + math.sin(th)
+
+
+# A face may meet the ball this far (m) off its centre line and still push it square.
+FACE_OFFSET = 0.03
+
+
+def strike_fits(x: float, y: float, th: float, pitch: Pitch, strike: StrikeConfig) -> bool:
+    """Whether a robot can strike a ball at (x, y) along th: its contact pose lies on the
+    field (or within FACE_OFFSET of it, met off-centre), and so does its whole run-in."""
+    limits = Field(pitch.half_length, pitch.half_width, pitch.corner, FIELD_MARGIN).limits
+    ux, uy = math.cos(th), math.sin(th)
+    cx, cy = x - strike.contact_distance * ux, y - strike.contact_distance * uy
+    kx, ky = clamp_point(cx, cy, limits)
+    if math.hypot(kx - cx, ky - cy) > FACE_OFFSET:
+        return False
+    ex, ey = kx - strike.run_in * ux, ky - strike.run_in * uy
+    return clamp_point(ex, ey, limits) == (ex, ey)
+
+
+def strike_direction(x: float, y: float, attack: int, pitch: Pitch, strike: StrikeConfig) -> float:
+    """Direction (rad) to strike a ball at (x, y) attacking the goal at ``attack`` (±1):
+    at the goal mouth where that strike fits the pitch (:func:`strike_fits`), else the
+    nearest direction towards it that does, turning to along the nearest wall (towards
+    the attacked goal, a robot cannot get behind a ball pinned to the wall)."""
+    g = 0.6 * pitch.goal_half_width
+    to_goal = math.atan2(min(max(y, -g), g) - y, attack * pitch.half_length - x)
+    if strike_fits(x, y, to_goal, pitch, strike):
+        return to_goal
+    _, nx, ny = wall_normal(x, y, pitch)
+    ax, ay = -ny, nx  # along the wall, towards the goal
+    if ax * math.cos(to_goal) + ay * math.sin(to_goal) < 0:
+        ax, ay = -ax, -ay
+    along = math.atan2(ay, ax)
+    turn = math.remainder(along - to_goal, 2 * math.pi)
+    for k in range(1, STEPS + 1):
+        th = to_goal + turn * k / STEPS
+        if strike_fits(x, y, th, pitch, strike):
+            return th
+    return along
+
+
+STEPS = 12  # directions tried between the goal and the wall
+
+
 class Tactics:
     """Targets for every role of one team."""
 
@@ -67,8 +123,10 @@ class Tactics:
         ball_radius: float,
         ball_rolling_resistance: float,
         top_speed: float,
+        strike: StrikeConfig | None = None,
     ):
         self.pitch = pitch
+        self.strike = strike or StrikeConfig()
         self.margin = robot_radius + 0.01
         self.ball_radius = ball_radius
         self.decel = ball_rolling_resistance * GRAVITY
@@ -77,9 +135,11 @@ class Tactics:
         self.keeper_line = pitch.half_length - 0.06  # |x| the keeper guards on
         self.wall_zone = robot_radius + 0.03  # a ball this close to a wall is "on" it
 
-    def targets(self, roles: list[Role], robots, ball, side: int) -> tuple[np.ndarray, np.ndarray]:
-        """(n, 3) target poses [x, y, θ] and (n,) arrival speeds for robots (n, ≥2) rows
-        and the ball [x, y, vx, vy] (arrays or plain sequences)."""
+    def targets(self, roles: list[Role], robots, ball, side: int):
+        """(n, 3) target poses [x, y, θ], (n,) arrival speeds and (n,) run-in lengths for
+        robots (n, ≥5) rows [x, y, θ, vx, vy, ...] and the ball [x, y, vx, vy] (arrays or
+        plain sequences). A striker's (and a clearing keeper's) target is the contact
+        pose of a strike (``planners.strike``), reached along a run-in."""
         p, m = self.pitch, self.margin
         attack = -side
         rows = robots.tolist() if hasattr(robots, "tolist") else robots
@@ -89,21 +149,29 @@ class Tactics:
         n_def = sum(r == Role.DEFENDER for r in roles)
         k_def = 0
         front = p.half_length - p.goal_area_depth - m
-        goals, arrive = [], []
+        goals, arrive, run_in = [], [], []
         for i, role in enumerate(roles):
             if role == Role.GOALKEEPER:
-                pose, speed = self._keeper(ball, side)
+                pose, speed, aim = self._keeper(ball, side)
+                if aim is not None:  # clearing the ball: a strike
+                    pose, length, speed = self._strike(rows[i], ball, aim)
+                else:
+                    length = 0.0
                 goals.append(pose)
                 arrive.append(speed)
+                run_in.append(length)
                 continue
             speed = 0.0
             if role == Role.STRIKER:
-                rx, ry = rows[i][0], rows[i][1]
-                dist = math.hypot(rx - bx, ry - by)
-                x, y = predict_ball(ball, min(dist / self.top_speed, 1.0), self.decel)
-                x, y = clamp_to_pitch(x, y, p, self.ball_radius)
-                th = self._hit_angle(x, y, attack)
-                speed = self.strike_speed
+                aim = strike_aim(bx, by, attack, p, self.strike)
+                pose, length, speed = self._strike(rows[i], ball, aim)
+                x, y, th = pose
+                if not (x * side > front and abs(y) < p.goal_area_half_width + m):
+                    goals.append(pose)
+                    arrive.append(speed)
+                    run_in.append(length)
+                    continue
+                speed = 0.0  # the strike would take it into its own goal area: wait outside
             elif role == Role.DEFENDER:
                 spread = 0.0 if n_def == 1 else (0.14 if k_def % 2 == 0 else -0.14)
                 k_def += 1
@@ -123,28 +191,23 @@ class Tactics:
                 x = side * front
             goals.append((x, y, th))
             arrive.append(speed)
-        return np.array(goals).reshape(len(roles), 3), np.array(arrive)
+            run_in.append(0.0)
+        n = len(roles)
+        return np.array(goals).reshape(n, 3), np.array(arrive), np.array(run_in)
 
-    def _hit_angle(self, x: float, y: float, attack: int) -> float:
-        """Direction to strike the ball: at the goal mouth, or along a wall the ball lies on
-        (a robot cannot get behind a ball pinned to the wall), easing it off the wall."""
-        p = self.pitch
-        g = 0.6 * p.goal_half_width
-        sx, sy = attack * p.half_length - x, min(max(y, -g), g) - y
-        norm = max(math.hypot(sx, sy), 1e-9)
-        sx, sy = sx / norm, sy / norm
-        d, nx, ny = wall_normal(x, y, p)
-        if d > self.wall_zone:
-            return math.atan2(sy, sx)
-        ax, ay = -ny, nx  # along the wall, towards the goal
-        if ax * sx + ay * sy < 0:
-            ax, ay = -ax, -ay
-        hx, hy = ax + 0.35 * nx, ay + 0.35 * ny
-        if sx * nx + sy * ny > 0:  # the goal lies off the wall: go for it
-            hx, hy = hx + sx, hy + sy
-        return math.atan2(hy, hx)
+    def _strike(self, row, ball, aim) -> tuple[tuple[float, float, float], float, float]:
+        """The contact pose, run-in and speed to strike ``ball`` towards ``aim``."""
+        x, y, th, vx, vy = (float(a) for a in row[:5])
+        start = (x, y, th, vx * math.cos(th) + vy * math.sin(th))
+        goal, length, speed = strike_goal(start, ball, aim, self.strike)
+        # the contact pose of a ball at a wall may lie in it: the nearest place the robot
+        # can be (as near the wall as its planner lets it)
+        x, y = clamp_to_pitch(float(goal[0]), float(goal[1]), self.pitch, FIELD_MARGIN)
+        return (x, y, float(goal[2])), length, speed
 
-    def _keeper(self, ball: tuple, side: int) -> tuple[tuple[float, float, float], float]:
+    def _keeper(self, ball: tuple, side: int):
+        """(pose, arrival speed, aim): the keeper's spot on its line, or (when it clears a
+        loose ball out of its penalty area) the point to strike it towards."""
         p = self.pitch
         bx, by, vx, vy = ball
         g = p.goal_half_width - 0.03
@@ -158,5 +221,6 @@ class Tactics:
             p.penalty_area_half_width
         )
         if in_box and abs(bx) < p.half_length and math.hypot(vx, vy) < 0.3:  # clear it out
-            return (bx, by, math.atan2(-0.5 * by, -side)), self.strike_speed
-        return (line, y, math.pi / 2), 0.0
+            th = math.atan2(-0.5 * by, -side)
+            return (bx, by, th), 0.0, (bx + math.cos(th), by + math.sin(th))
+        return (line, y, math.pi / 2), 0.0, None

@@ -12,8 +12,9 @@ import numpy as np
 from mirosot_sim.physics.drive import RobotSpec
 from mirosot_sim.pitch import Pitch
 from mirosot_sim.team.roles import Role, RoleKeeper, time_to_ball
+from mirosot_sim.team.striking import FIELD_MARGIN
 from mirosot_sim.team.tactics import Tactics
-from planners import WheelSpeedController, get_planner, list_planners, plan_together
+from planners import StrikeConfig, WheelSpeedController, get_planner, list_planners, plan_together
 
 
 @dataclass
@@ -39,6 +40,8 @@ class TeamPlan:
     requests: list = field(default_factory=list)
     starts: np.ndarray | None = None  # (n, 4) [x, y, θ, forward speed] as planned from
     arrive: np.ndarray | None = None  # (n,) arrival speeds, m/s
+    run_in: np.ndarray | None = None  # (n,) run-in lengths, m (strikes)
+    omega: np.ndarray | None = None  # (n,) measured yaw rates, rad/s
 
     @property
     def paths(self) -> list[np.ndarray]:
@@ -79,14 +82,18 @@ class Team:
         planners: str | Sequence[str] = "bezier_like",
         planner_params: dict[str, dict] | None = None,
         controller_params: dict | None = None,
+        strike: StrikeConfig | None = None,
     ):
         self.name, self.n = name, n
         self.planner_names = planner_names(planners, n, name)
         params = planner_params or {}
+        field = pitch.planner_field(FIELD_MARGIN)  # every path stays on this pitch
         self._groups: dict[str, tuple[object, np.ndarray]] = {}
         for pname in dict.fromkeys(self.planner_names):
             idx = np.array([i for i, nm in enumerate(self.planner_names) if nm == pname])
-            self._groups[pname] = (get_planner(pname, **params.get(pname, {})), idx)
+            planner = get_planner(pname, **{**field, **params.get(pname, {})})
+            self._groups[pname] = (planner, idx)
+        self._faces = np.zeros(n, dtype=np.intp)  # the face each robot drove on last
         ctrl = dict(controller_params or {})
         ctrl.update(
             wheel_radius=robot.wheel_radius,
@@ -97,7 +104,7 @@ class Team:
         self.controller = WheelSpeedController(**ctrl)
         self.roles = RoleKeeper(n)
         self.tactics = Tactics(
-            pitch, robot.radius, ball_radius, ball_rolling_resistance, robot.max_speed
+            pitch, robot.radius, ball_radius, ball_rolling_resistance, robot.max_speed, strike
         )
         self.robot = robot
         self.turn_rate = 2 * robot.max_speed / robot.axle_length
@@ -116,9 +123,16 @@ class Team:
     BACK_FRAMES = 20
     BACK_DISTANCE = 0.15  # m
 
-    def _unjam(self, rows: list, others: np.ndarray, goals: np.ndarray, arrive: np.ndarray):
+    def _unjam(
+        self,
+        rows: list,
+        others: np.ndarray,
+        goals: np.ndarray,
+        arrive: np.ndarray,
+        run_in: np.ndarray,
+    ):
         """Send robots that are blocked short of their targets backwards, away from whatever
-        blocks them (in place on ``goals`` and ``arrive``)."""
+        blocks them (in place on ``goals``, ``arrive`` and ``run_in``)."""
         for i, (x, y, th, vx, vy, _) in enumerate(rows):
             if self._backing[i] == 0:
                 far = math.hypot(goals[i, 0] - x, goals[i, 1] - y) > 0.05
@@ -140,6 +154,7 @@ class Team:
             self._backing[i] -= 1
             goals[i] = self._back_to[i]
             arrive[i] = 0.0
+            run_in[i] = 0.0
 
     def _goal_area_posts(self, pitch: Pitch) -> dict[int, np.ndarray]:
         """Per side, (n, 3, 2) virtual obstacles filling the own goal area, for each robot."""
@@ -168,7 +183,12 @@ class Team:
         n = self.n
         if n == 0:
             plan = TeamPlan(
-                roles=[], goals=np.zeros((0, 3)), starts=np.zeros((0, 4)), arrive=np.zeros(0)
+                roles=[],
+                goals=np.zeros((0, 3)),
+                starts=np.zeros((0, 4)),
+                arrive=np.zeros(0),
+                run_in=np.zeros(0),
+                omega=np.zeros(0),
             )
             self.last = plan
             return plan
@@ -178,26 +198,39 @@ class Team:
         hl = self.tactics.pitch.half_length
         depth = [hl - side * r[0] for r in rows]
         roles = self.roles.assign(cost, depth)
-        goals, arrive = self.tactics.targets(roles, rows, b, side)
-        self._unjam(rows, others, goals, arrive)
+        goals, arrive, run_in = self.tactics.targets(roles, rows, b, side)
+        self._unjam(rows, others, goals, arrive, run_in)
         # [x, y, θ, forward speed]
         starts = np.array(
             [(x, y, th, vx * math.cos(th) + vy * math.sin(th)) for x, y, th, vx, vy, _ in rows]
         ).reshape(n, 4)
+        # every other robot and the ball (a strike's run-in may touch the ball it strikes)
         everyone = np.concatenate([own[:, :2], others[:, :2]])
         obstacles = everyone[self._others(len(everyone))]  # (n, N-1, 2): all but oneself
+        obstacles = np.concatenate([obstacles, np.broadcast_to(ball[:2], (n, 1, 2))], axis=1)
         if self._area_posts is not None:
             # field robots steer round their own goal area (a second robot in it is a
             # penalty); the keeper is given the same posts far off the pitch
             posts = self._area_posts[side]
             obstacles = np.concatenate([obstacles, posts], axis=1)
+        faces = self._faces
         requests = []
         for planner, idx in self._groups.values():
             if len(idx) == n:  # one planner for the whole team: no gathers
-                requests.append((planner, None, starts, goals, obstacles))
+                requests.append((planner, None, starts, goals, obstacles, run_in, faces))
             else:
-                requests.append((planner, idx, starts[idx], goals[idx], obstacles[idx]))
-        plan = TeamPlan(roles=roles, goals=goals, starts=starts, arrive=arrive, requests=requests)
+                requests.append(
+                    (planner, idx, starts[idx], goals[idx], obstacles[idx], run_in[idx], faces[idx])
+                )
+        plan = TeamPlan(
+            roles=roles,
+            goals=goals,
+            starts=starts,
+            arrive=arrive,
+            run_in=run_in,
+            omega=own[:, 5].copy(),
+            requests=requests,
+        )
         self.last = plan
         return plan
 
@@ -222,9 +255,9 @@ def plan_teams(teams: Sequence[Team], plans: Sequence[TeamPlan]) -> None:
     clock its robots' share of the time."""
     owners, requests = [], []
     for t, plan in enumerate(plans):
-        for planner, idx, starts, goals, obstacles in plan.requests:
+        for planner, idx, *arrays in plan.requests:
             owners.append((t, idx))
-            requests.append((planner, starts, goals, obstacles))
+            requests.append((planner, *arrays))
     if not requests:
         return
     t0 = time.perf_counter()
@@ -233,6 +266,11 @@ def plan_teams(teams: Sequence[Team], plans: Sequence[TeamPlan]) -> None:
     total = sum(len(r[1]) for r in requests)
     for (t, idx), batch in zip(owners, batches, strict=True):
         plans[t].batches.append((batch, idx))
+        faces = teams[t]._faces  # remembered for the faces' hysteresis
+        if idx is None:
+            faces[:] = batch.face
+        else:
+            faces[idx] = batch.face
         clock = teams[t].clock
         clock.seconds += elapsed * len(batch) / total
         clock.replans += len(batch)
@@ -248,20 +286,15 @@ def drive(controller: WheelSpeedController, plans: Sequence[TeamPlan], dt: float
     for plan in plans:
         sizes.append(len(plan.roles))
         for batch, idx in plan.batches:
-            parts.append(
-                (
-                    batch,
-                    plan.starts if idx is None else plan.starts[idx],
-                    plan.arrive if idx is None else plan.arrive[idx],
-                )
-            )
+            rows = slice(None) if idx is None else idx
+            parts.append((batch, plan.starts[rows], plan.arrive[rows], plan.omega[rows]))
     if not parts:
         return [np.zeros((n, 2)) for n in sizes]
     paths = [p[0] for p in parts]  # the controller stacks them (one joint call: as is)
     starts = np.concatenate([p[1] for p in parts])
     arrive = np.concatenate([p[2] for p in parts])
-    rl = controller.command_batch(paths, starts[:, :3], starts[:, 3], arrive, dt)
-    wheels = rl[:, ::-1]  # [ω_R, ω_L] -> [left, right]
+    omega = np.concatenate([p[3] for p in parts])
+    wheels = controller.command_batch(paths, starts[:, :3], starts[:, 3], arrive, dt, omega)
     out, row = [], 0
     for plan, n in zip(plans, sizes, strict=True):
         mine = np.zeros((n, 2))

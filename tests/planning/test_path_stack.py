@@ -11,10 +11,12 @@ from planners.scenes import random_scene
 def test_paths_of_different_lengths_are_padded_by_their_ends():
     rng = np.random.default_rng(8)
     s, g, o = random_scene(rng, 4, 6)
-    bez = get_planner("bezier_like").plan_batch(s[:2], g[:2], o[:2])  # 48 samples
+    bez = get_planner("bezier_like").plan_batch(s[:2], g[:2], o[:2])  # 48 + 8 samples
     line = get_planner("straight").plan(s[2], g[2], o[2])  # 16
-    pts, arc, kap, goal, hd = stack_paths([bez, line, bez[1]])
-    assert pts.shape == (4, 48, 2) and arc.shape == kap.shape == hd.shape == (4, 48)
+    st = stack_paths([bez, line, bez[1]])
+    pts, arc, kap, goal, hd = st.points, st.s, st.curvature, st.goal, st.heading
+    M = bez.points.shape[1]
+    assert pts.shape == (4, M, 2) and arc.shape == kap.shape == hd.shape == (4, M)
     np.testing.assert_array_equal(pts[:2], bez.points)
     np.testing.assert_array_equal(pts[3], bez.points[1])
     m = len(line.s)
@@ -22,6 +24,8 @@ def test_paths_of_different_lengths_are_padded_by_their_ends():
     assert (pts[2, m:] == line.points[-1]).all() and (arc[2, m:] == line.length).all()
     assert (kap[2, m:] == 0.0).all() and (hd[2, m:] == line.heading[-1]).all()
     np.testing.assert_array_equal(goal, [*bez.goal, line.goal, bez.goal[1]])
+    np.testing.assert_array_equal(st.face, [*bez.face, line.face, bez.face[1]])
+    np.testing.assert_array_equal(st.blocked_s, [*bez.blocked_s, line.blocked_s, bez.blocked_s[1]])
 
 
 def test_the_rows_of_one_joint_call_are_read_from_it_without_copies():
@@ -30,9 +34,9 @@ def test_the_rows_of_one_joint_call_are_read_from_it_without_copies():
     a, b = get_planner("bezier_like"), get_planner("bezier")
     parts = plan_together([(a, s[:3], g[:3], o[:3]), (b, s[3:], g[3:], o[3:])])
     whole = parts[0].parent[0]
-    assert stack_paths(parts)[0] is whole.points
+    assert stack_paths(parts).points is whole.points
     # out of order they are stacked, not read as one
-    swapped = stack_paths(parts[::-1])[0]
+    swapped = stack_paths(parts[::-1]).points
     np.testing.assert_array_equal(swapped, np.concatenate([parts[1].points, parts[0].points]))
 
 

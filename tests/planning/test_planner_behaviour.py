@@ -85,18 +85,20 @@ def test_repair_achieves_clearance_on_random_scenes(name):
         start, goal, obs = random_scene(rng)
         path = planner.plan(start, goal, obs)
         polyline = np.hypot(*(path.points[:, None] - obs[None]).transpose(2, 0, 1)).min()
-        assert path.min_clearance <= polyline + 1e-12  # the reported value is not optimistic
-        if path.clear:
+        # the reported value is never optimistic, and only left out when it is far
+        assert path.min_clearance <= polyline + 1e-12 or polyline >= 2 * CLEAR
+        near_start = np.hypot(*(obs - start[:2]).T).min() < CLEAR
+        near_goal = np.hypot(*(obs - goal[:2]).T).min() < CLEAR
+        if path.clear and not near_start:
             # both the tracked polyline and the true curve keep the clearance
             assert path.min_clearance >= CLEAR
             assert dense_clearance(path, obs) >= CLEAR - 2e-3
-        near_end = min(np.hypot(*(obs - start[:2]).T).min(), np.hypot(*(obs - goal[:2]).T).min())
-        if near_end >= CLEAR:
+        if near_goal:
+            assert not path.clear  # an obstacle on the goal cannot be avoided
+        elif not near_start:
             fixable += 1
             succeeded += path.clear
             repaired += path.repaired
-        else:
-            assert not path.clear  # an obstacle on an end point cannot be avoided
     assert repaired > 0.3 * fixable  # the paper's "automatic" avoidance often fails...
     assert succeeded >= 0.9 * fixable  # ...and the repair fixes most of it
 
@@ -170,10 +172,10 @@ def simulate(planner, start, goal, obs, frames=480, noise=0.0, seed=0, replan=Tr
         meas = pose + rng.normal(0, noise, 3) * [1, 1, 5]
         if replan:
             path = planner.plan((*meas, v), goal, obs)
-        wr, wl = ctrl.command(path, meas, v, 0.0, dt)
+        wl, wr = ctrl.command(path, meas, v, 0.0, dt)
         assert np.isfinite([wr, wl]).all()
         max_wheel = max(max_wheel, abs(wr), abs(wl))
-        v, w = body_velocity(wr, wl, 0.025, 0.066)
+        v, w = body_velocity(wl, wr, 0.025, 0.066)
         pose = unicycle_step(pose, v, w, dt)
         if len(obs):
             min_d = min(min_d, np.hypot(*(obs - pose[:2]).T).min())
@@ -198,8 +200,9 @@ def test_robot_drives_backwards_when_target_is_behind():
     planner = get_planner("bezier")
     ctrl = WheelSpeedController(**CTRL)
     path = planner.plan((0.0, 0.0, 0.0, 0.0), (-0.5, 0.0, 0.0), np.zeros((0, 2)))
-    wr, wl = ctrl.command(path, (0.0, 0.0, 0.0), 0.0)
-    v, _ = body_velocity(wr, wl, 0.025, 0.066)
+    assert path.face == -1
+    wl, wr = ctrl.command(path, (0.0, 0.0, 0.0), 0.0)
+    v, _ = body_velocity(wl, wr, 0.025, 0.066)
     assert v < 0
     pose, _, _ = simulate(
         planner, (0.0, 0.0, 0.0, 0.0), (-0.5, 0.0, 0.0), np.zeros((0, 2)), frames=120
@@ -213,18 +216,16 @@ def test_controller_limits_on_random_paths_and_poses():
     planner = get_planner("bezier_like")
     for _ in range(200):
         start, goal, obs = random_scene(rng)
+        v_now = start[3]
         path = planner.plan(start, goal, obs)
         pose = start[:3] + rng.normal(0, 0.05, 3)
-        v_now = rng.uniform(-2, 2)
-        wr, wl = ctrl.command(path, pose, v_now, rng.uniform(0, 1), 1 / 60)
+        wl, wr = ctrl.command(path, pose, v_now, rng.uniform(0, 1), 1 / 60)
         assert np.isfinite([wr, wl]).all()
         assert max(abs(wr), abs(wl)) <= 80.0 + 1e-9
-        v, w = body_velocity(wr, wl, 0.025, 0.066)
+        v, w = body_velocity(wl, wr, 0.025, 0.066)
+        assert abs(v - v_now) <= 6.0 / 60 + 1e-9  # the acceleration limit, signed
         if abs(v) > 1e-6:
-            kappa = abs(w / v)
-            assert abs(v) <= np.sqrt(4.0 / kappa) + 1e-9  # v <= sqrt(a_lat / κ)
-            # acceleration limit relative to the measured speed (either direction of travel)
-            assert min(abs(v - v_now), abs(abs(v) - abs(v_now))) <= 6.0 / 60 + 1e-9
+            assert abs(v * w) <= 4.0 + 1e-9  # the lateral acceleration v²κ = |v ω|
 
 
 def test_controller_never_nan_on_degenerate_input():

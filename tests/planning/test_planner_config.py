@@ -15,7 +15,9 @@ def test_toml_tables_match_code_defaults():
     data = tomllib.loads(CONFIG.read_text())
     assert sorted(set(data) - {"controller"}) == list_planners()
     for name in list_planners():
-        assert data[name] == default_params(name), name
+        # the field keys come from the league's pitch, not from this file
+        code = {k: v for k, v in default_params(name).items() if not k.startswith("field_")}
+        assert data[name] == code, name
         get_planner(name, **data[name])  # every key is accepted
     ctrl = {f.name: f.default for f in dataclasses.fields(ControllerConfig)}
     assert data["controller"] == ctrl

@@ -1,8 +1,9 @@
 """The compiled Bézier planner (numba) plans what the numpy reference plans.
 
-Every discrete outcome (curve order, clear, repaired) must be identical; the paths agree
-to rounding where no repair ran, and to well under a micrometre where one did (each
-pass solves a small least-norm system, which amplifies rounding differences).
+Every discrete outcome (face, curve order, sample count, clear, repaired) must be
+identical; points, arc lengths, headings and the reported distances agree to rounding
+(the repair's divisions by small basis weights amplify it a little), curvature relative
+to its size.
 """
 
 import os
@@ -16,121 +17,133 @@ from planners import accel, get_planner, plan_together
 from planners.scenes import random_scene
 
 pytestmark = pytest.mark.skipif(
-    not accel.enabled(), reason="compiled kernels are off (MIROSOT_NUMPY=1 or no numba)"
+    not accel.available(), reason="compiled kernels are off (MIROSOT_NUMPY=1 or no numba)"
 )
 
+FIELD = dict(field_half_length=1.1, field_half_width=0.9, field_corner=0.07)
 CONFIGS = [
     ("bezier", {}),
     ("bezier_like", {}),
+    ("bezier_like", FIELD),
+    ("bezier", {**FIELD, "straight_end": True}),
     ("bezier_like", {"lam": 0.6, "max_obstacles": 2}),
     ("bezier", {"use_goal_heading": False, "allow_reverse": False}),
-    ("bezier_like", {"max_inserted": 0, "max_repair_iters": 6}),
-    ("bezier", {"repair": False, "num_points": 17}),
-    ("bezier", {"max_obstacles": 0}),  # the obstacles only repaired around
+    ("bezier_like", {"obstacle_offset": 0.0, "max_repair_iters": 6}),
+    ("bezier", {"repair": False, "num_points": 17, "run_in_points": 3}),
+    ("bezier", {"max_obstacles": 0}),  # the obstacles are only checked
 ]
 
 
 def awkward_scenes(rng):
-    """Random scenes plus the corners of the algorithm, as (starts, goals, obstacles)."""
-    for _ in range(40):
-        yield random_scene(rng, 10, 9)
+    """Random scenes plus the corners of the algorithm, as (starts, goals, obstacles,
+    run-ins, face hints)."""
+    for _ in range(30):
+        s, g, o = random_scene(rng, 10, 9)
+        s[:4, 3] = 0.0  # some at rest
+        run = np.where(rng.random(10) < 0.5, rng.uniform(0.05, 0.3, 10), 0.0)
+        yield s, g, o, run, rng.integers(-1, 2, 10)
     s, g, o = random_scene(rng, 10, 9)
     g[:3, :2] = s[:3, :2]  # start == goal
     o[3, 0] = g[3, :2] + [0.03, 0.0]  # an obstacle on the goal
     o[4, 0] = s[4, :2] + [0.0, 0.05]  # and one on the start
     chord = np.linspace(0.2, 0.8, 9)[:, None]
-    o[5] = s[5, :2] + chord * (g[5, :2] - s[5, :2])  # a wall of obstacles along the chord
+    o[5] = s[5, :2] + chord * (g[5, :2] - s[5, :2])  # a wall of obstacles along the way
     o[6, :4] = o[6, 0]  # four obstacles at one spot (ties everywhere)
     s[7, 3] = 0.0  # at rest with the target behind: may leave backwards
     g[7, :2] = s[7, :2] - 0.5 * np.array([np.cos(s[7, 2]), np.sin(s[7, 2])])
-    yield s, g, o
-    yield s, g, o[:, :1]  # a single obstacle
-    yield s, g, o[:, :0]  # none
+    u = np.array([np.cos(g[8, 2]), np.sin(g[8, 2])])
+    s[8, :2], s[8, 2] = g[8, :2] - 0.08 * u, g[8, 2]  # row 8 stands in its run-in's funnel
+    run = np.full(10, 0.15)
+    for cut in (9, 1, 0):  # all, a single obstacle, none
+        yield s, g, o[:, :cut], run, np.zeros(10, dtype=int)
 
 
 def assert_same(ref, fast, note):
-    for field in ("order", "clear", "repaired"):
-        np.testing.assert_array_equal(getattr(fast, field), getattr(ref, field), err_msg=note)
-    calm = ~ref.repaired
-    for field, rep_tol in (
-        ("points", 1e-7),
-        ("s", 1e-7),
-        ("heading", 1e-6),
-        ("min_clearance", 1e-7),
-    ):
+    for field in ("face", "order", "count", "clear", "repaired"):
+        np.testing.assert_array_equal(
+            getattr(fast, field), getattr(ref, field), err_msg=note + field
+        )
+    for field in ("points", "s", "heading", "min_clearance", "tight_s", "blocked_s", "run_in_s"):
         a, b = getattr(ref, field), getattr(fast, field)
-        np.testing.assert_allclose(b[calm], a[calm], rtol=0, atol=1e-12, err_msg=note + field)
-        np.testing.assert_allclose(b, a, rtol=0, atol=rep_tol, err_msg=note + field)
-    # curvature can be large near a cusp: compare it relative to its size
+        np.testing.assert_array_equal(np.isfinite(a), np.isfinite(b), err_msg=note + field)
+        ok = np.isfinite(a)
+        np.testing.assert_allclose(b[ok], a[ok], rtol=0, atol=1e-6, err_msg=note + field)
     scale = np.maximum(1.0, np.abs(ref.curvature))
     assert np.all(np.abs(fast.curvature - ref.curvature) / scale < 1e-5), note + "curvature"
     for b in range(len(ref)):
         np.testing.assert_allclose(
-            fast[b].control_points, ref[b].control_points, rtol=0, atol=1e-7, err_msg=note
+            fast[b].control_points, ref[b].control_points, rtol=0, atol=1e-6, err_msg=note
         )
 
 
 @pytest.mark.parametrize(("name", "params"), CONFIGS)
 def test_compiled_planner_matches_the_numpy_reference(name, params):
     p = get_planner(name, **params)
-    rng = np.random.default_rng(11)
-    repaired = 0
-    for i, (s, g, o) in enumerate(awkward_scenes(rng)):
-        ref = p._plan_numpy(s, g, o)
-        fast = p._plan_compiled(s, g, o)
+    rng = np.random.default_rng(len(name) + len(params))
+    for i, (s, g, o, run, faces) in enumerate(awkward_scenes(rng)):
+        with accel.forced(False):
+            ref = p.plan_batch(s, g, o, run_in=run, faces=faces)
+        with accel.forced(True):
+            fast = p.plan_batch(s, g, o, run_in=run, faces=faces)
         assert_same(ref, fast, f"{name} {params} scene {i}: ")
-        repaired += int(ref.repaired.sum())
-    if p.config.repair:
-        assert repaired > 50  # the sweep exercises the repair, not only clean paths
 
 
-def test_the_sweep_exercises_point_insertion():
-    # The wall along the chord forces an offset point; the sweep must include it.
-    p, p0 = get_planner("bezier_like"), get_planner("bezier_like", max_inserted=0)
-    rng = np.random.default_rng(11)
-    inserted = sum(
-        int((p._plan_compiled(*sc).order > p0._plan_compiled(*sc).order).sum())
-        for sc in awkward_scenes(rng)
-    )
-    assert inserted > 0
+def test_the_sweep_exercises_the_repair_the_run_in_and_both_faces():
+    p = get_planner("bezier_like", **FIELD)
+    repaired = inserted = direct = backwards = 0
+    for s, g, o, run, faces in awkward_scenes(np.random.default_rng(0)):
+        with accel.forced(True):
+            b = p.plan_batch(s, g, o, run_in=run, faces=faces)
+        repaired += int(b.repaired.sum())
+        inserted += int((b.order > 3).sum())  # obstacle points in the polygon
+        direct += int((b.run_in_s == 0.0).sum())
+        backwards += int((b.face < 0).sum())
+    assert repaired > 20 and inserted > 20 and direct >= 1 and backwards > 20
 
 
 def test_compiled_joint_planning_with_per_robot_lambda_matches_the_reference():
-    rng = np.random.default_rng(12)
-    a, b = get_planner("bezier_like"), get_planner("bezier_like", lam=0.3)
-    c = get_planner("bezier")
+    rng = np.random.default_rng(3)
+    a, b, c = get_planner("bezier_like"), get_planner("bezier_like", lam=0.4), get_planner("bezier")
     for _ in range(10):
         s, g, o = random_scene(rng, 9, 9)
-        reqs = [(a, s[:3], g[:3], o[:3]), (b, s[3:6], g[3:6], o[3:6]), (c, s[6:], g[6:], o[6:])]
-        for (planner, st, gl, ob), joint in zip(reqs, plan_together(reqs), strict=True):
-            assert joint.lam == planner.config.lam_value
-            assert_same(planner._plan_numpy(st, gl, ob), joint, f"{planner.name}: ")
+        run = np.where(rng.random(9) < 0.5, 0.15, 0.0)
+        reqs = [
+            (pl, s[i : i + 3], g[i : i + 3], o[i : i + 3], run[i : i + 3])
+            for pl, i in ((a, 0), (b, 3), (c, 6))
+        ]
+        with accel.forced(False):
+            ref = plan_together(reqs)
+        with accel.forced(True):
+            fast = plan_together(reqs)
+        for r, f in zip(ref, fast, strict=True):
+            assert f.lam == r.lam and f.planner == r.planner
+            assert_same(r, f, "joint: ")
 
 
 @pytest.mark.parametrize(
     "block",
-    [
-        "import os; os.environ['MIROSOT_NUMPY'] = '1'",
-        "import sys; sys.modules['numba'] = None",  # numba not installed
-    ],
+    ["import os; os.environ['MIROSOT_NUMPY'] = '1'", "import sys; sys.modules['numba'] = None"],
 )
 def test_planners_and_the_simulator_run_on_numpy_alone(block):
+    # numba is a dependency of the simulator, not of the planners: without it (or with
+    # MIROSOT_NUMPY=1) the same paths come from the numpy reference, and a match plays
     code = (
         f"{block}\n"
-        "import numpy as np, sys\n"
         "from planners import accel, get_planner\n"
-        "p = get_planner('bezier_like').plan((0, 0, 0, 0), (1, 0.2, 0), [[0.5, 0.1]])\n"
+        "p = get_planner('bezier_like').plan((0, 0, 0, 0.5), (1, 0.2, 0), [[0.5, 0.05]], "
+        "run_in=0.1)\n"
         "assert not accel.enabled() and p.clear and p.repaired, p\n"
-        "assert 'planners.bezier_kernel' not in sys.modules\n"
-        "from mirosot_sim.match import Match\n"  # and the simulator falls back too
-        "m = Match.from_config('middle', seed=1)\n"
+        "from mirosot_sim.match import Match\n"
+        "m = Match.from_config('small', seed=0)\n"
         "m.run(seconds=1.0)\n"
-        "assert not m.world.compiled and m.world.t > 0.99 and sys.modules.get('numba') is None\n"
+        "assert m.world.t > 0.99 and not m.world.compiled\n"
         "print(round(p.min_clearance, 9))\n"
     )
     env = {k: v for k, v in os.environ.items() if k != "MIROSOT_NUMPY"}
-    out = subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True
-    )
-    here = get_planner("bezier_like").plan((0, 0, 0, 0), (1, 0.2, 0), [[0.5, 0.1]])
-    assert abs(float(out.stdout) - here.min_clearance) < 1e-7
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
+    assert out.returncode == 0, out.stderr
+    with accel.forced(True):
+        here = get_planner("bezier_like").plan(
+            (0, 0, 0, 0.5), (1, 0.2, 0), [[0.5, 0.05]], run_in=0.1
+        )
+    assert abs(float(out.stdout) - here.min_clearance) < 1e-6

@@ -1,4 +1,4 @@
-"""Wheel kinematics (eq. 7-11)."""
+"""Wheel kinematics (eq. 7-11); wheel order [left, right] as everywhere in the package."""
 
 import numpy as np
 from hypothesis import given, settings
@@ -14,25 +14,25 @@ finite = st.floats(min_value=-50.0, max_value=50.0, allow_nan=False)
 @settings(max_examples=200, deadline=None)
 @given(v=finite, w=finite)
 def test_wheel_speeds_and_body_velocity_are_inverse(v, w):
-    wr, wl = wheel_speeds(v, w, R, L)
-    v2, w2 = body_velocity(wr, wl, R, L)
+    wl, wr = wheel_speeds(v, w, R, L)
+    v2, w2 = body_velocity(wl, wr, R, L)
     np.testing.assert_allclose([v2, w2], [v, w], atol=1e-9)
 
 
 def test_eq10_and_eq9_by_hand():
-    wr, wl = wheel_speeds(1.0, 2.0, R, L)
+    wl, wr = wheel_speeds(1.0, 2.0, R, L)  # turning left: the right wheel is faster
     assert np.isclose(wr, 1.0 / R + L / (2 * R) * 2.0)
     assert np.isclose(wl, 1.0 / R - L / (2 * R) * 2.0)
-    M = np.array([[R / 2, R / 2], [R / L, -R / L]])  # eq. 9
-    np.testing.assert_allclose(body_velocity(wr, wl, R, L), M @ [wr, wl])
+    M = np.array([[R / 2, R / 2], [R / L, -R / L]])  # eq. 9, written for (ω_R, ω_L)
+    np.testing.assert_allclose(body_velocity(wl, wr, R, L), M @ [wr, wl])
 
 
 def test_vectorised():
     v = np.array([0.0, 1.0, -1.0])
     w = np.array([3.0, 0.0, 1.0])
-    wr, wl = wheel_speeds(v, w, R, L)
+    wl, wr = wheel_speeds(v, w, R, L)
     assert wr.shape == (3,)
-    np.testing.assert_allclose(body_velocity(wr, wl, R, L), [v, w])
+    np.testing.assert_allclose(body_velocity(wl, wr, R, L), [v, w])
 
 
 def test_wrap_angle_range():

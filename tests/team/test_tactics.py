@@ -9,7 +9,8 @@ import pytest
 
 from mirosot_sim import World
 from mirosot_sim.team import Role, RoleKeeper, Tactics, layout
-from mirosot_sim.team.tactics import wall_normal
+from mirosot_sim.team.striking import strike_config
+from mirosot_sim.team.tactics import strike_fits, wall_normal
 
 
 @pytest.fixture(scope="module")
@@ -26,6 +27,7 @@ def tactics(world):
         world.ball_radius,
         lg.ball.rolling_resistance,
         world.robot.max_speed,
+        strike_config(lg),
     )
 
 
@@ -68,7 +70,7 @@ def test_targets_stay_on_the_pitch_and_out_of_the_own_goal_area(world, tactics, 
             ball = np.r_[rng.uniform([-1.08, -0.88], [1.08, 0.88]), rng.normal(0, 1, 2)]
             if p.is_inside_playable(ball[:2], world.ball_radius):
                 break
-        goals, arrive = tactics.targets(roles, robots, ball, side)
+        goals, arrive, run_in = tactics.targets(roles, robots, ball, side)
         assert np.isfinite(goals).all()
         assert p.is_inside_playable(goals[:, :2], world.robot.size / 2).all()
         field = goals[1:, :2]
@@ -76,7 +78,10 @@ def test_targets_stay_on_the_pitch_and_out_of_the_own_goal_area(world, tactics, 
         keeper_x = goals[0, 0]
         if keeper_x * side > p.half_length - p.penalty_area_depth - 0.01:
             assert abs(goals[0, 1]) <= p.goal_half_width or arrive[0] > 0
-        assert arrive[1] > 0  # the striker drives through the ball
+        # the striker strikes (a run-in, driving on), or waits on its goal area's front
+        # line where the strike would take it into the area
+        front = p.half_length - p.goal_area_depth - tactics.margin
+        assert (arrive[1] > 0 and run_in[1] > 0) or goals[1, 0] * side == pytest.approx(front)
 
 
 def test_the_striker_aims_at_the_goal_mouth_in_open_play(world, tactics):
@@ -84,7 +89,7 @@ def test_the_striker_aims_at_the_goal_mouth_in_open_play(world, tactics):
     robots = np.zeros((5, 6))
     robots[1, :2] = (-0.5, 0.2)
     for bx, by in [(0.0, 0.0), (0.3, 0.5), (-0.2, -0.6), (0.7, 0.1)]:
-        goals, _ = tactics.targets(layout(5), robots, np.array([bx, by, 0, 0.0]), -1)
+        goals, _, _ = tactics.targets(layout(5), robots, np.array([bx, by, 0, 0.0]), -1)
         th = goals[1, 2]
         # the line from the ball along the hitting angle crosses the mouth at +x
         y_at = by + math.tan(th) * (p.half_length - bx)
@@ -95,10 +100,11 @@ def test_a_ball_on_a_wall_is_struck_along_it(world, tactics):
     robots = np.zeros((5, 6))
     robots[1, :2] = (-0.5, 0.5)
     ball = np.array([0.0, world.pitch.half_width - world.ball_radius - 0.005, 0, 0])
-    goals, _ = tactics.targets(layout(5), robots, ball, -1)
+    goals, _, _ = tactics.targets(layout(5), robots, ball, -1)
     th = goals[1, 2]
     assert math.cos(th) > 0.8  # along the wall, towards the attacked goal
-    assert math.sin(th) < 0  # and easing off it
+    assert strike_fits(*ball[:2], th, world.pitch, tactics.strike)  # as it can be struck
+    assert not strike_fits(*ball[:2], th - 0.3, world.pitch, tactics.strike)  # not into it
     d, nx, ny = wall_normal(*ball[:2], world.pitch)
     assert d < 0.03 and (nx, ny) == (0.0, -1.0)
 
@@ -107,7 +113,7 @@ def test_the_keeper_guards_the_line_where_the_ball_will_cross(world, tactics):
     p = world.pitch
     robots = np.zeros((5, 6))
     ball = np.array([0.0, 0.0, -2.0, 0.3])  # heading for the -x goal
-    goals, arrive = tactics.targets(layout(5), robots, ball, -1)
+    goals, arrive, _ = tactics.targets(layout(5), robots, ball, -1)
     line = -tactics.keeper_line
     expect = 0.0 + 0.3 * (line - 0.0) / -2.0
     assert goals[0, 0] == pytest.approx(line)
@@ -115,29 +121,29 @@ def test_the_keeper_guards_the_line_where_the_ball_will_cross(world, tactics):
     assert arrive[0] == 0.0
 
 
-def test_a_blocked_robot_backs_off_instead_of_pushing_on():
+def test_a_striker_gets_round_a_parked_robot_to_the_ball_without_pushing_it():
+    from mirosot_sim.physics.contacts import EpisodeCounter
     from mirosot_sim.team import Team
 
     world = World.from_config("middle", blue=2, yellow=1)
     lg = world.league
     team = Team(
-        "blue",
-        2,
-        world.pitch,
-        world.robot,
-        world.ball_radius,
-        lg.ball.rolling_resistance,
+        "blue", 2, world.pitch, world.robot, world.ball_radius, lg.ball.rolling_resistance,
         "bezier_like",
-    )
-    # blue's striker faces a parked yellow robot with the ball behind it: it is blocked
+    )  # fmt: skip
+    # blue's striker faces a parked yellow robot with the ball behind it
     world.place_robot("blue", 1, -0.30, 0.0, 0.0)
     world.place_robot("yellow", 0, -0.20, 0.0, 0.0)
     world.place_ball(0.2, 0.0)
-    backed = False
+    episodes, contacts, touched = EpisodeCounter(), 0, False
     for _ in range(240):
         s = world.state()
         wheels = team.act(s.robots["blue"], s.robots["yellow"], s.ball, -1, world.control_dt)
         world.set_team_wheel_speeds("blue", wheels)
         world.step(1)
-        backed |= any(b > 0 for b in team._backing)
-    assert backed
+        contacts += sum(1 for a, b in episodes.update(world.contacts) if (a, b) == (1, 2))
+        touched |= 1 in world.contacts.ball_touches()
+        if touched:
+            break
+    assert touched and contacts == 0
+    assert np.hypot(*(world.state().robots["yellow"][0, :2] - [-0.2, 0.0])) < 0.005

@@ -1,0 +1,135 @@
+"""Who touched whom during a step, from pymunk's collision callbacks.
+
+Robot-robot and robot-ball contacts are recorded as they begin and end (pymunk calls
+``begin`` and ``separate`` once per contact, at the substep they happen, so a touch
+shorter than a control frame is not missed) and robot-robot impulses are summed in
+``post_solve``. Shapes carry an ``entity`` attribute: the robot's index (blue first), or
+:data:`BALL`. The log and the callbacks are plain picklable objects, so a pickled space
+(``World.copy``) keeps them and each copy logs on its own.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+BALL = -1
+
+
+class ContactLog:
+    """What happened since the last :meth:`take` (filled by the callbacks below)."""
+
+    def __init__(self) -> None:
+        self.clear()
+        self.touching: set[tuple[int, int]] = set()  # robot pairs (i < j) in contact now
+        self.t = 0.0  # world time at the start of the current substep (s)
+
+    def clear(self) -> None:
+        self.begins: list[tuple[int, int, float]] = []  # (a, b, t): a < b, or (BALL, robot)
+        self.ends: list[tuple[int, int, float]] = []
+        self.impulse: dict[tuple[int, int], float] = {}  # N·s per robot pair this step
+
+    def take(self) -> Contacts:
+        """The contacts since the last call, as a snapshot; the log starts afresh."""
+        out = Contacts(
+            begins=tuple(self.begins),
+            ends=tuple(self.ends),
+            impulse=dict(self.impulse),
+            touching=frozenset(self.touching),
+        )
+        self.clear()
+        return out
+
+
+@dataclass(frozen=True)
+class Contacts:
+    """Contacts during the last ``World.step``: ``begins`` and ``ends`` as (a, b, t) with
+    a < b robot indices (blue first) or a = :data:`BALL` for the ball, t the world time (s)
+    of the substep; ``impulse`` N·s summed per robot pair; ``touching`` robot pairs in
+    contact at the end."""
+
+    begins: tuple[tuple[int, int, float], ...] = ()
+    ends: tuple[tuple[int, int, float], ...] = ()
+    impulse: dict[tuple[int, int], float] | None = None
+    touching: frozenset[tuple[int, int]] = frozenset()
+
+    def ball_touches(self) -> list[int]:
+        """Robots whose contact with the ball began during the step, in order."""
+        return [b for a, b, _ in self.begins if a == BALL]
+
+
+def _pair(arbiter) -> tuple[int, int]:
+    a, b = arbiter.shapes[0].entity, arbiter.shapes[1].entity
+    return (a, b) if a < b else (b, a)
+
+
+def robot_begin(arbiter, space, log: ContactLog) -> None:
+    pair = _pair(arbiter)
+    log.touching.add(pair)
+    log.begins.append((*pair, log.t))
+
+
+def robot_separate(arbiter, space, log: ContactLog) -> None:
+    pair = _pair(arbiter)
+    log.touching.discard(pair)
+    log.ends.append((*pair, log.t))
+
+
+def robot_post_solve(arbiter, space, log: ContactLog) -> None:
+    pair = _pair(arbiter)
+    j = arbiter.total_impulse
+    log.impulse[pair] = log.impulse.get(pair, 0.0) + (j.x * j.x + j.y * j.y) ** 0.5
+
+
+def ball_begin(arbiter, space, log: ContactLog) -> None:
+    log.begins.append((*_pair(arbiter), log.t))
+
+
+def ball_separate(arbiter, space, log: ContactLog) -> None:
+    log.ends.append((*_pair(arbiter), log.t))
+
+
+def install(space, log: ContactLog, ball_type: int, robot_type: int) -> None:
+    """Register the callbacks on a space, logging into ``log``."""
+    space.on_collision(
+        robot_type,
+        robot_type,
+        begin=robot_begin,
+        post_solve=robot_post_solve,
+        separate=robot_separate,
+        data=log,
+    )
+    space.on_collision(ball_type, robot_type, begin=ball_begin, separate=ball_separate, data=log)
+
+
+def log_of(space, robot_type: int) -> ContactLog:
+    """The log a space's callbacks write to (after unpickling, the copy's own)."""
+    return space._handlers[(robot_type, robot_type)].data["begin"]
+
+
+class EpisodeCounter:
+    """Counts contact episodes per pair: a contact that begins again within ``hold`` s of
+    its end continues the same episode (pymunk reports a pushing contact that chatters
+    as many short ones)."""
+
+    def __init__(self, hold: float = 0.25) -> None:
+        self.hold = hold
+        self._ended: dict[tuple[int, int], float] = {}  # pair -> time its contact ended
+        self._open: set[tuple[int, int]] = set()
+
+    def update(self, contacts: Contacts) -> list[tuple[int, int]]:
+        """The pairs whose new episodes began in this step, in order."""
+        new = []
+        events = sorted(
+            [(t, 0, (a, b)) for a, b, t in contacts.begins]
+            + [(t, 1, (a, b)) for a, b, t in contacts.ends]
+        )
+        for t, kind, pair in events:
+            if kind == 0:
+                if pair not in self._open and t - self._ended.get(pair, -math.inf) > self.hold:
+                    new.append(pair)
+                self._open.add(pair)
+            else:
+                self._open.discard(pair)
+                self._ended[pair] = t
+        return new

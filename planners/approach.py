@@ -1,0 +1,239 @@
+"""How a robot sets off and arrives: the face it drives on and where its run-in starts.
+
+Shared by every planner (so all of them are compared on the same terms) and repeated, line
+for line, by the compiled Bézier kernel. Plain floats, one robot at a time: a reader learns
+the rules here. SI units.
+
+Faces: a MiroSot robot is symmetric, so it may drive on either face. ``face`` +1 drives
+along the heading θ, -1 along θ + π. The choice weighs the turn each face needs towards
+the way it must go (rad), the braking a reversal costs while moving (``face_speed_cost``
+rad per m/s) and, for hysteresis, ``face_hysteresis`` rad against leaving the face the
+caller says it drove on last (``hint``, 0: none). A face pointing into an obstacle the
+robot already touches is refused, so a robot pinned nose-first backs away.
+
+Run-in: a goal with ``run_in`` L > 0 is approached at E = goal - L·(cos θg, sin θg), and
+the last L is a straight line along θg (the controller tracks a line precisely, so the
+robot arrives on the goal heading); where the field ends sooner behind the goal, the
+run-in is that much shorter. A robot already in the run-in's funnel (behind the goal,
+within ``run_in`` of it, near the line) is not sent back: its approach is a straight
+segment onto the line ``RUN_IN_GAP`` ahead of it (``direct``), and the controller turns
+it along the line before it drives on.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .field import clamp_point
+
+TWO_PI = 2.0 * math.pi
+# Below this forward speed (m/s) a robot counts as at rest: its face is free.
+MOVING_SPEED = 0.05
+# Within about this distance (m) of E, the goal heading rather than the direction to E
+# decides which face leads.
+WAY_BLEND = 0.05
+# An obstacle within the clearance and within this angle of a face's direction blocks it.
+BLOCKED_CONE = math.radians(85.0)
+# A robot in the run-in's funnel joins the line this far ahead of itself (m) ...
+RUN_IN_GAP = 0.05
+# ... the funnel: at most this far beside the line (m), and at most this share of its
+# distance to the goal; a robot already driving up the line (faster than FUNNEL_SPEED
+# m/s along it) stays in a wider funnel (hysteresis without memory). A robot in it but
+# turned across the line turns on the spot first (the controller does, on a strike):
+# sending it round again would cost more.
+FUNNEL_WIDTH, FUNNEL_SLOPE, FUNNEL_SLOPE_IN, FUNNEL_SPEED = 0.04, 0.3, 0.8, 0.1
+
+
+def wrap(a: float) -> float:
+    """An angle (rad) wrapped to [-π, π] (the compiled kernel repeats this arithmetic)."""
+    return a - TWO_PI * round(a / TWO_PI)
+
+
+def room_behind(gx: float, gy: float, gth: float, limits: tuple[float, float, float]) -> float:
+    """How far (m) the field extends behind (gx, gy) against the heading gth."""
+    ux, uy = -math.cos(gth), -math.sin(gth)
+    room = math.inf
+    xl, yl, cut = limits
+    for lim, p, d in ((xl, gx, ux), (yl, gy, uy)):
+        if d > 1e-12:
+            room = min(room, (lim - p) / d)
+        elif d < -1e-12:
+            room = min(room, (-lim - p) / d)
+    for sx in (-1.0, 1.0):  # the four corner cuts sx·x + sy·y <= cut
+        for sy in (-1.0, 1.0):
+            d = sx * ux + sy * uy
+            if d > 1e-12:
+                room = min(room, (cut - sx * gx - sy * gy) / d)
+    return max(room, 0.0)
+
+
+def free_behind(
+    gx: float,
+    gy: float,
+    gth: float,
+    length: float,
+    obstacles: np.ndarray,
+    clearance: float,
+    struck: float,
+) -> float:
+    """How much of a run-in of ``length`` m behind (gx, gy) keeps ``clearance`` from every
+    obstacle but those within ``struck`` of the goal (the run-in is shortened, not bent)."""
+    ux, uy = math.cos(gth), math.sin(gth)
+    for j in range(obstacles.shape[0]):
+        rx, ry = obstacles[j, 0] - gx, obstacles[j, 1] - gy
+        if rx * rx + ry * ry < struck * struck:
+            continue
+        back = -(rx * ux + ry * uy)  # how far behind the goal it stands
+        lat = rx * uy - ry * ux
+        if abs(lat) >= clearance:
+            continue
+        half = math.sqrt(clearance * clearance - lat * lat)
+        if back - half > 0.0:  # the line enters its disc there; the goal itself is free
+            length = min(length, back - half)
+    return length
+
+
+def run_in_end(
+    x0: float,
+    y0: float,
+    theta: float,
+    v: float,
+    gx: float,
+    gy: float,
+    gth: float,
+    run_in: float,
+    limits: tuple[float, float, float] = (math.inf, math.inf, math.inf),
+    obstacles: np.ndarray | None = None,
+    clearance: float = 0.0,
+    struck: float = 0.0,
+) -> tuple[float, float, float, bool]:
+    """(E x, E y, run-in length used, direct) for a robot at (x0, y0) heading θ moving at
+    v m/s; direct: the robot is in the funnel and approaches E in a straight segment. The
+    run-in ends where the field or an obstacle's clearance begins behind the goal."""
+    if run_in <= 0.0:
+        return gx, gy, 0.0, False
+    run_in = min(run_in, room_behind(gx, gy, gth, limits))
+    if obstacles is not None:
+        run_in = free_behind(gx, gy, gth, run_in, obstacles, clearance, struck)
+    ux, uy = math.cos(gth), math.sin(gth)
+    rx, ry = x0 - gx, y0 - gy
+    behind = -(rx * ux + ry * uy)  # > 0: behind the goal
+    lat = abs(rx * uy - ry * ux)
+    slope = FUNNEL_SLOPE_IN if v * math.cos(theta - gth) > FUNNEL_SPEED else FUNNEL_SLOPE
+    funnel = 0.0 < behind <= run_in + RUN_IN_GAP and lat <= min(FUNNEL_WIDTH, slope * behind)
+    if funnel:
+        length = max(behind - RUN_IN_GAP, 0.0)
+        return gx - length * ux, gy - length * uy, length, True
+    return gx - run_in * ux, gy - run_in * uy, run_in, False
+
+
+def choose_face(
+    theta: float,
+    v: float,
+    x0: float,
+    y0: float,
+    ex: float,
+    ey: float,
+    gth: float,
+    hint: int,
+    obstacles: np.ndarray,
+    clearance: float,
+    hysteresis: float,
+    speed_cost: float,
+    allow_reverse: bool,
+    gx: float = 0.0,
+    gy: float = 0.0,
+    struck: float = 0.0,
+) -> int:
+    """+1 or -1: the face to drive on from (x0, y0) heading θ at forward speed v (m/s)
+    towards E = (ex, ey) (goal heading gth when E is where the robot stands). Obstacles
+    within ``struck`` of the goal (gx, gy) are what a strike touches: they block no face."""
+    if not allow_reverse:
+        return 1
+    # the way to go: towards E, turning to the goal heading as E comes near (the direction
+    # to a point the robot nearly stands on says nothing)
+    dx = ex - x0 + WAY_BLEND * math.cos(gth)
+    dy = ey - y0 + WAY_BLEND * math.sin(gth)
+    way = math.atan2(dy, dx)
+    best, best_cost = 1, math.inf
+    for face in (1, -1):
+        heading = theta if face > 0 else theta + math.pi
+        turn = abs(wrap(heading - way))
+        cost = turn
+        if abs(v) > MOVING_SPEED and face * v < 0.0:
+            cost += speed_cost * abs(v)
+        if hint != 0 and face != hint:
+            cost += hysteresis
+        c, s = math.cos(heading), math.sin(heading)
+        for j in range(obstacles.shape[0]):
+            if math.hypot(obstacles[j, 0] - gx, obstacles[j, 1] - gy) < struck:
+                continue
+            ox, oy = obstacles[j, 0] - x0, obstacles[j, 1] - y0
+            d = math.hypot(ox, oy)
+            if 1e-9 < d < clearance and (ox * c + oy * s) > d * math.cos(BLOCKED_CONE):
+                cost += 2.0 * math.pi  # it would push into what it touches
+                break
+        if cost < best_cost:
+            best, best_cost = face, cost
+    return best
+
+
+def prepare(
+    starts: np.ndarray,
+    goals: np.ndarray,
+    obstacles: np.ndarray,
+    run_in: np.ndarray,
+    hints: np.ndarray,
+    cfg,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Goals kept on the field (B, 3), approach ends E (B, 3) [x, y, θg], run-in lengths
+    used (B,), faces (B,) and direct approaches (B,) for a batch, robot by robot (the
+    field planners' front end)."""
+    B = starts.shape[0]
+    ends, lengths, faces = np.empty((B, 3)), np.empty(B), np.empty(B, dtype=np.intp)
+    direct = np.zeros(B, dtype=bool)
+    kept = np.array(goals, dtype=np.float64)
+    allow = bool(getattr(cfg, "allow_reverse", True))
+    limits = cfg.field.limits
+    for b in range(B):
+        x0, y0, th, v = (float(a) for a in starts[b])
+        gx, gy = clamp_point(float(goals[b, 0]), float(goals[b, 1]), limits)
+        gth = float(goals[b, 2])
+        kept[b, :2] = gx, gy
+        struck = cfg.strike_radius if run_in[b] > 0 else 0.0
+        ex, ey, lengths[b], direct[b] = run_in_end(
+            x0,
+            y0,
+            th,
+            v,
+            gx,
+            gy,
+            gth,
+            float(run_in[b]),
+            limits,
+            obstacles[b],
+            cfg.clearance,
+            struck,
+        )
+        ends[b] = ex, ey, gth
+        faces[b] = choose_face(
+            th,
+            v,
+            x0,
+            y0,
+            ex,
+            ey,
+            gth,
+            int(hints[b]),
+            obstacles[b],
+            cfg.clearance,
+            cfg.face_hysteresis,
+            cfg.face_speed_cost,
+            allow,
+            gx,
+            gy,
+            struck,
+        )
+    return kept, ends, lengths, faces, direct

@@ -1,0 +1,92 @@
+"""Is a path clear, and where is it first blocked? One set of rules for every planner.
+
+A path (a polyline of samples) must keep ``clearance`` R = robot radius + obstacle radius
++ margin from every obstacle centre, with three refinements a robot needs:
+
+- an obstacle the robot already touches (closer than R to the start) may not come closer
+  than it is now, less ``NEAR_SLACK``: the path must lead away from it, not through it;
+- on a strike (a goal with a run-in), the obstacle the robot strikes (centred within
+  ``strike_radius`` of the goal: the ball) is not checked where the path is within R of
+  the goal: touching it there is the point;
+- samples are checked with the polyline allowance h²/4 (h the longest segment): if every
+  sample is at least sqrt(r² + h²/4) from an obstacle, every point of the polyline is at
+  least r from it.
+
+``clear``: no sample breaks a rule; ``tight_s``: the arc length (m) of the first sample
+that does (inf when clear); ``blocked_s``: the arc length of the first sample that breaks
+the rules with the margin taken off (robot radius + obstacle radius: the
+bounding circles would overlap, so the robots may touch there; inf when none does): a
+path that is not clear but not blocked squeezes past within the margin, one that is
+blocked must not be driven beyond that point; ``min_clearance``: the smallest distance of
+the polyline to an obstacle where the rules apply (a lower bound), when it is below
+``FAR`` clearances (inf otherwise: an obstacle that far is no concern, and the compiled
+kernel need not look at it).
+Plain numpy, one robot at a time; the compiled Bézier kernel repeats these rules.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+# A robot touching an obstacle may not come closer to it than it is now, less this (m) ...
+NEAR_SLACK = 0.005
+# ... and, creeping (the path is tight there), less this before it counts as blocked.
+NEAR_SLACK_BLOCKED = 0.02
+# Distances of this many clearances and more are not reported.
+FAR = 2.0
+
+
+def required(
+    start: np.ndarray,
+    goal: np.ndarray,
+    obstacles: np.ndarray,
+    clearance: float,
+    strike: bool,
+    strike_radius: float,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Per obstacle: the distance a path must keep (k,) and whether it is struck (k,)."""
+    d0 = np.hypot(obstacles[:, 0] - start[0], obstacles[:, 1] - start[1])
+    need = np.where(d0 < clearance, np.maximum(d0 - NEAR_SLACK, 0.0), clearance)
+    dg = np.hypot(obstacles[:, 0] - goal[0], obstacles[:, 1] - goal[1])
+    struck = (dg < strike_radius) if strike else np.zeros(len(obstacles), dtype=bool)
+    return need, struck
+
+
+def checked(points: np.ndarray, goal: np.ndarray, struck: np.ndarray, clearance: float):
+    """(m, k) mask of the (sample, obstacle) pairs the rules apply to."""
+    near_goal = np.hypot(points[:, 0] - goal[0], points[:, 1] - goal[1]) < clearance
+    return ~(near_goal[:, None] & struck[None, :])
+
+
+def report(
+    points: np.ndarray,
+    s: np.ndarray,
+    obstacles: np.ndarray,
+    need: np.ndarray,
+    struck: np.ndarray,
+    goal: np.ndarray,
+    clearance: float,
+    margin: float,
+) -> tuple[bool, float, float, float]:
+    """(clear, min_clearance m, tight_s m, blocked_s m) of one polyline (m, 2) with arc
+    lengths s."""
+    if obstacles.shape[0] == 0:
+        return True, math.inf, math.inf, math.inf
+    h = np.hypot(*np.diff(points, axis=0).T)
+    allow = 0.25 * float(h.max()) ** 2 if h.size else 0.0
+    d2 = ((points[:, None, :] - obstacles[None, :, :]) ** 2).sum(-1)  # (m, k)
+    mask = checked(points, goal, struck, clearance)
+    low = np.where(mask, d2, np.inf).min() - allow
+    dmin = math.sqrt(max(low, 0.0)) if math.isfinite(low) else math.inf
+    if dmin >= FAR * clearance:
+        dmin = math.inf
+    tight = np.flatnonzero(((d2 < need[None, :] ** 2 + allow) & mask).any(1))
+    if tight.size == 0:
+        return True, dmin, math.inf, math.inf
+    touch = np.minimum(
+        need - (NEAR_SLACK_BLOCKED - NEAR_SLACK) * (need < clearance), clearance - margin
+    )
+    rows = np.flatnonzero(((d2 < touch[None, :] ** 2 + allow) & mask).any(1))
+    return False, dmin, float(s[tight[0]]), float(s[rows[0]]) if rows.size else math.inf

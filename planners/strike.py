@@ -1,0 +1,155 @@
+"""Where to meet the ball so that it leaves along the aim: the contact pose of a strike.
+
+A MiroSot robot is a square with flat faces. A flat face pushing the ball sends it along
+the face's normal (robot-ball friction is small), wherever on the face it touches; so the
+robot must meet the ball with its face square to the direction the ball is to take, and
+not turning. The strike goal is therefore the *contact pose*: the robot's centre
+``contact_distance`` (half the robot plus the ball's radius) behind the ball, heading along
+the strike direction; the robot reaches it along a straight run-in of ``run_in`` metres at
+the strike ``speed`` and drives on through (the controller does that for an arrival speed
+above 0).
+
+A rolling ball is met where it will be (its rolling deceleration is known; walls are not
+foreseen, replanning every frame takes care of them), and the face is turned against its
+sideways motion, which the push does not cancel: after the impact the ball moves at
+v_b + (1 + e)(V - v_b·n) n for a face of normal n moving at V (e the restitution, the
+robot heavy beside the ball), and n is solved so that this points along the aim.
+
+The call sequence a user and the built-in team both follow, every control frame::
+
+    goal, run_in, speed = strike_goal(start, ball, aim)
+    path = planner.plan(start, goal, obstacles_and_ball, run_in=run_in, face=last.face)
+    left, right = controller.command(path, start[:3], start[3], arrival_speed=speed)
+
+with the ball among the obstacles, so that the approach goes round it (the clearance rules
+let the run-in touch it). Plain floats, SI units.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class StrikeConfig:
+    """A robot and ball pair (defaults: the 7.5 cm MiroSot robot and the golf ball).
+
+    contact_distance: robot half size + ball radius (m); run_in (m) and speed (m/s) of
+    the straight last part of the approach; restitution of the robot-ball impact; the
+    ball's rolling deceleration (m/s²); approach_speed (m/s) and turn_rate (rad/s) estimate
+    when the robot gets there; max_correction (rad) bounds the turn against a rolling
+    ball's sideways motion. half_length and half_width (m; 0: no walls) bound where the
+    ball's centre can go (the walls less its radius), and it bounces off them with
+    wall_restitution.
+    """
+
+    contact_distance: float = 0.0375 + 0.02135
+    run_in: float = 0.15
+    speed: float = 1.2
+    restitution: float = 0.28
+    ball_decel: float = 0.59
+    approach_speed: float = 1.0
+    turn_rate: float = 6.0
+    max_correction: float = 0.8
+    half_length: float = 0.0
+    half_width: float = 0.0
+    wall_restitution: float = 0.7
+
+    def __post_init__(self) -> None:
+        for key, value in vars(self).items():
+            if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0):
+                raise ValueError(f"StrikeConfig.{key} must be a finite number >= 0, got {value!r}")
+
+
+def roll(
+    ball, seconds: float, decel: float, hl: float = 0.0, hw: float = 0.0, e: float = 1.0
+) -> tuple[float, float, float, float]:
+    """A freely rolling ball [x, y, vx, vy] after ``seconds``, bouncing (restitution e)
+    off the walls at |x| = hl and |y| = hw when they are given (> 0)."""
+    x, y, vx, vy = (float(a) for a in ball[:4])
+    speed = math.hypot(vx, vy)
+    if speed < 1e-9:
+        return x, y, 0.0, 0.0
+    t = min(seconds, speed / decel) if decel > 0 else seconds
+    travel = speed * t - 0.5 * decel * t * t
+    left = max(speed - decel * t, 0.0) / speed
+    x, y = x + vx * travel / speed, y + vy * travel / speed
+    vx, vy = vx * left, vy * left
+    # unfold the path across the walls (the lost speed at each bounce is small beside
+    # what replanning corrects every frame; the direction is what matters)
+    for lim, k in ((hl, 0), (hw, 1)):
+        if lim <= 0.0:
+            continue
+        p = x if k == 0 else y
+        while abs(p) > lim:
+            p = math.copysign(2.0 * lim, p) - p
+            if k == 0:
+                vx = -vx * e
+            else:
+                vy = -vy * e
+        if k == 0:
+            x = p
+        else:
+            y = p
+    return x, y, vx, vy
+
+
+def face_normal(aim: float, vx: float, vy: float, speed: float, e: float, limit: float) -> float:
+    """Direction (rad) of the face normal that sends a ball moving at (vx, vy) off along
+    ``aim`` when the face moves along its normal at ``speed`` (m/s)."""
+    phi = aim
+    if vx == 0.0 and vy == 0.0:
+        return phi
+    for _ in range(30):  # a fixed point: the correction is small beside the strike speed
+        c, s = math.cos(phi), math.sin(phi)
+        vn, vt = vx * c + vy * s, -vx * s + vy * c
+        push = (1.0 + e) * speed - e * vn  # normal speed after the impact
+        new = aim + max(-limit, min(limit, -math.atan2(vt, max(push, 1e-6))))
+        if abs(new - phi) < 1e-6:
+            return new
+        phi = new
+    return phi
+
+
+def strike_goal(start, ball, aim, cfg: StrikeConfig | None = None):
+    """(goal (3,) [x, y, θ], run_in m, speed m/s) for a robot start [x, y, θ, v] to strike
+    the ball [x, y, vx, vy] towards the point ``aim`` (x, y)."""
+    cfg = cfg or StrikeConfig()
+    x0, y0, th = (float(a) for a in start[:3])
+    bx, by, bvx, bvy = (float(a) for a in ball[:4])
+    ax, ay = float(aim[0]), float(aim[1])
+    c = cfg.contact_distance
+    t = 0.0
+    rolling = bvx * bvx + bvy * bvy > 1e-6  # a ball slower than 1 mm/s is at rest
+    if not rolling:
+        bvx = bvy = 0.0
+    for _ in range(3 if rolling else 1):  # meet the ball where it will be then
+        px, py, vx, vy = roll(
+            (bx, by, bvx, bvy),
+            t,
+            cfg.ball_decel,
+            cfg.half_length,
+            cfg.half_width,
+            cfg.wall_restitution,
+        )
+        direction = math.atan2(ay - py, ax - px)
+        phi = face_normal(direction, vx, vy, cfg.speed, cfg.restitution, cfg.max_correction)
+        cx, cy = px - c * math.cos(phi), py - c * math.sin(phi)
+        dist = math.hypot(cx - x0, cy - y0) + cfg.run_in
+        turn = abs(math.asin(max(-1.0, min(1.0, math.sin(math.atan2(cy - y0, cx - x0) - th)))))
+        t = dist / max(cfg.approach_speed, 1e-6) + turn / max(cfg.turn_rate, 1e-6)
+    return np.array([cx, cy, phi]), cfg.run_in, cfg.speed
+
+
+def strike_goals(
+    starts: np.ndarray, balls: np.ndarray, aims: np.ndarray, cfg: StrikeConfig | None = None
+):
+    """:func:`strike_goal` for B robots: goals (B, 3), run_in (B,), speeds (B,)."""
+    B = starts.shape[0]
+    goals, run_in, speed = np.empty((B, 3)), np.empty(B), np.empty(B)
+    for b in range(B):
+        goals[b], run_in[b], speed[b] = strike_goal(starts[b], balls[b], aims[b], cfg)
+    return goals, run_in, speed

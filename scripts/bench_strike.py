@@ -1,0 +1,105 @@
+"""The strike suite for every planner: does the ball leave where it was aimed?
+
+Every trial runs in the physics world: one robot follows the documented strike call
+sequence (strike_goal -> planner.plan -> controller.command) every frame among still and
+wandering robots (mirosot_sim/scenarios). A trial succeeds when the robot's own first
+touch sends the ball within 15 degrees (and 30) of the aim within 6 s; one where another
+robot touches the ball first is void. Prints, per planner, the success shares with 95 %
+Wilson intervals, the time to the touch, robot contacts per trial, distance driven, wall
+time per replan and the count of each failure.
+
+    python scripts/bench_strike.py [--trials 200] [--families open,wall] [--workers 2]
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)  # run from a checkout without installing
+
+from mirosot_sim.scenarios import StrikeRunner, strike_scenes  # noqa: E402
+from mirosot_sim.scenarios.stats import mean_ci, wilson  # noqa: E402
+from planners import accel, list_planners  # noqa: E402
+
+_RUNNERS: dict[str, StrikeRunner] = {}
+
+
+def _run(job):
+    name, family, seed = job
+    runner = _RUNNERS.get(name)
+    if runner is None:
+        runner = _RUNNERS[name] = StrikeRunner(name)
+    scene = strike_scenes(1, family, first_seed=seed)[0]
+    return runner.run(scene)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--planners", default=",".join(list_planners()))
+    ap.add_argument("--trials", type=int, default=200, help="scenes per family (default 200)")
+    ap.add_argument("--families", default="open,wall")
+    ap.add_argument("--first-seed", type=int, default=0)
+    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    args = ap.parse_args()
+    names = [n.strip() for n in args.planners.split(",") if n.strip()]
+    families = [f.strip() for f in args.families.split(",") if f.strip()]
+    jobs = [
+        (n, f, s)
+        for n in names
+        for f in families
+        for s in range(args.first_seed, args.first_seed + args.trials)
+    ]
+    print(f"kernels: {accel.describe()}; {len(jobs)} trials on {args.workers} worker(s)")
+    t0 = time.perf_counter()
+    results = []
+    with ProcessPoolExecutor(max_workers=args.workers) as pool:
+        for i, r in enumerate(pool.map(_run, jobs, chunksize=8)):
+            results.append(r)
+            if sys.stderr.isatty() and (i % 20 == 0 or i == len(jobs) - 1):
+                done = (i + 1) / len(jobs)
+                eta = (time.perf_counter() - t0) * (1 - done) / done
+                print(f"\r{i + 1}/{len(jobs)} trials, ETA {eta:5.0f} s", end="", file=sys.stderr)
+    if sys.stderr.isatty():
+        print(file=sys.stderr)
+    wall = time.perf_counter() - t0
+    for family in [*families, "all"] if len(families) > 1 else families:
+        print(f"\nfamily: {family}")
+        print(
+            f"{'planner':12s} {'ok@15°':>20s} {'ok@30°':>20s} {'touch s':>8s} {'contacts':>8s} "
+            f"{'dist m':>7s} {'µs/plan':>8s}  failures (timeout / off angle / stalled), void"
+        )
+        for name in names:
+            rs = [r for r in results if r.planner == name and family in ("all", r.family)]
+            valid = [r for r in rs if r.outcome != "void"]
+            n = len(valid)
+            cells = []
+            for deg in (15, 30):
+                p, lo, hi = wilson(sum(r.success(deg) for r in valid), n)
+                cells.append(f"{p:5.2f} [{lo:4.2f}, {hi:4.2f}]")
+            t = mean_ci([r.time_s for r in valid if r.outcome in ("hit", "off_angle")])[0]
+            contacts = sum(r.contacts for r in valid) / max(n, 1)
+            dist = sum(r.distance_m for r in valid) / max(n, 1)
+            us = sum(r.plan_us * r.replans for r in rs) / max(sum(r.replans for r in rs), 1)
+            off = sum(1 for r in valid if not r.success(30) and r.outcome in ("hit", "off_angle"))
+            fails = [sum(r.outcome == k for r in valid) for k in ("timeout", "stalled")]
+            void = len(rs) - n
+            print(
+                f"{name:12s} {cells[0]:>20s} {cells[1]:>20s} {t:8.2f} {contacts:8.3f} "
+                f"{dist:7.2f} {us:8.0f}  {fails[0]} / {off} / {fails[1]}, {void}"
+            )
+    print(
+        f"\n{len(jobs)} trials in {wall:.0f} s ({len(jobs) / wall:.1f} trials/s); "
+        f"µs per replan measured under {args.workers} parallel worker(s)"
+    )
+    if any(math.isnan(r.angle_deg) and r.outcome == "hit" for r in results):
+        raise SystemExit("a hit without an angle: the trial runner is broken")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,145 @@
+"""The strike geometry, the run-in, the faces and the clearance rules, as plain facts."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from planners import StrikeConfig, approach, clearance, get_planner, strike_goal
+from planners.field import Field, clamp
+from planners.strike import face_normal
+
+CFG = StrikeConfig()
+
+
+def test_a_ball_at_rest_is_met_face_on_behind_it():
+    ball = (0.3, -0.2, 0.0, 0.0)
+    goal, run_in, speed = strike_goal((-0.5, 0.4, 1.0, 0.0), ball, (1.1, 0.0), CFG)
+    aim = math.atan2(0.2, 0.8)
+    assert goal[2] == pytest.approx(aim)
+    np.testing.assert_allclose(
+        goal[:2],
+        np.array(ball[:2]) - CFG.contact_distance * np.array([math.cos(aim), math.sin(aim)]),
+        atol=1e-12,
+    )
+    assert (run_in, speed) == (CFG.run_in, CFG.speed)
+
+
+@pytest.mark.parametrize("vb", [(0.0, 0.8), (-0.6, 0.3), (0.4, -0.5), (0.9, 0.0)])
+def test_the_face_is_turned_against_the_balls_sideways_motion(vb):
+    # after the impact the ball moves at v + (1 + e)(V - v·n) n: along the aim
+    aim, speed, e = 0.3, 1.2, CFG.restitution
+    phi = face_normal(aim, *vb, speed, e, limit=1.0)
+    n = np.array([math.cos(phi), math.sin(phi)])
+    v = np.array(vb)
+    out = v + (1 + e) * (speed - v @ n) * n
+    assert math.atan2(out[1], out[0]) == pytest.approx(aim, abs=1e-5)
+
+
+def test_a_rolling_ball_is_met_where_it_will_be():
+    ball = (0.0, 0.0, 0.0, 0.6)  # rolling up the pitch
+    goal, _, _ = strike_goal((-0.8, 0.0, 0.0, 0.0), ball, (1.1, 0.0), CFG)
+    assert goal[1] > 0.1  # ahead of where the ball is now
+
+
+def test_bad_strike_settings_are_refused_by_name():
+    with pytest.raises(ValueError, match="run_in"):
+        StrikeConfig(run_in=-1.0)
+
+
+LIM = Field(1.1, 0.9, 0.07, 0.045).limits
+
+
+def test_the_field_clamp_keeps_points_inside_the_walls_and_corners():
+    pts = np.array([[2.0, 0.0], [1.09, 0.89], [0.0, 0.0], [-5.0, -5.0]])
+    out = clamp(pts, LIM)
+    xl, yl, cut = LIM
+    assert (np.abs(out[:, 0]) <= xl + 1e-12).all() and (np.abs(out[:, 1]) <= yl + 1e-12).all()
+    assert (np.abs(out).sum(1) <= cut + 1e-12).all()
+    np.testing.assert_array_equal(out[2], [0.0, 0.0])  # inside: unchanged
+
+
+def test_the_run_in_starts_behind_the_goal_and_fits_the_field():
+    e = approach.run_in_end(-0.5, 0.5, 0.0, 0.0, 0.2, 0.0, 0.0, 0.15, LIM)
+    assert e[:3] == pytest.approx((0.05, 0.0, 0.15)) and not e[3]
+    # near the wall behind the goal the run-in is what the field leaves
+    e = approach.run_in_end(0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.15, LIM)
+    assert e[2] == pytest.approx(1.1 - 0.045 - 1.0) and e[0] == pytest.approx(-1.055)
+
+
+def test_a_robot_in_the_funnel_joins_the_line_ahead_instead_of_going_back():
+    # 10 cm behind the goal, 1 cm off the line: a straight approach onto the line
+    ex, ey, length, direct = approach.run_in_end(-0.1, 0.01, 0.5, 0.0, 0.0, 0.0, 0.0, 0.15)
+    assert direct and length == pytest.approx(0.1 - approach.RUN_IN_GAP)
+    # beside the ball: all the way round, to the start of a full run-in
+    ex, ey, length, direct = approach.run_in_end(0.0, 0.08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.15)
+    assert not direct and length == 0.15
+
+
+def test_an_obstacle_on_the_line_shortens_the_run_in():
+    obs = np.array([[-0.3, 0.02]])
+    left = approach.free_behind(0.0, 0.0, 0.0, 0.5, obs, 0.121, 0.07)
+    assert left == pytest.approx(0.3 - math.sqrt(0.121**2 - 0.02**2))
+
+
+NONE = np.zeros((0, 2))
+
+
+def _face(theta, v=0.0, hint=0, obs=NONE, target=(1.0, 0.0)):
+    return approach.choose_face(theta, v, 0.0, 0.0, *target, 0.0, hint, obs, 0.121, 0.3, 1.0, True)
+
+
+def test_a_robot_drives_on_the_face_that_needs_the_least_turn_with_hysteresis():
+    assert _face(0.0) == 1 and _face(math.pi) == -1
+    # just past square, the face it drove last keeps winning
+    assert _face(math.pi / 2 + 0.1) == -1 and _face(math.pi / 2 + 0.1, hint=1) == 1
+    # moving fast one way it does not flip for a small gain
+    assert _face(math.pi / 2 + 0.5, v=1.0) == 1
+
+
+def test_a_face_pointing_into_a_touching_obstacle_is_refused():
+    obs = np.array([[0.09, 0.0]])  # touching the front
+    assert _face(0.0, obs=obs) == -1
+
+
+def test_a_touching_obstacle_may_not_come_closer_and_a_struck_one_is_not_checked_near_the_goal():
+    start, goal = np.array([0.0, 0.0]), np.array([1.0, 0.0])
+    obs = np.array([[0.0, 0.1], [1.05, 0.0], [0.5, 0.5]])
+    need, struck = clearance.required(start, goal, obs, 0.121, True, 0.07)
+    assert need[0] == pytest.approx(0.1 - clearance.NEAR_SLACK) and need[2] == 0.121
+    assert struck.tolist() == [False, True, False]
+    line = np.column_stack([np.linspace(0, 1, 50), np.zeros(50)])
+    s = np.linspace(0, 1, 50)
+    ok, dmin, tight, blocked = clearance.report(line, s, obs, need, struck, goal, 0.121, 0.015)
+    assert ok and math.isinf(tight) and math.isinf(blocked)
+    # without the strike the ball near the goal blocks the end of the path
+    need, struck = clearance.required(start, goal, obs, 0.121, False, 0.07)
+    ok, dmin, tight, blocked = clearance.report(line, s, obs, need, struck, goal, 0.121, 0.015)
+    assert not ok and 0.9 < tight <= blocked < 1.0
+
+
+@pytest.mark.parametrize(
+    "name", ["apf", "bezier", "bezier_like", "jolly_cubic", "straight", "univector"]
+)
+def test_every_planner_keeps_its_paths_on_the_field(name):
+    rng = np.random.default_rng(4)
+    p = get_planner(name, field_half_length=1.1, field_half_width=0.9, field_corner=0.07)
+    xl, yl, cut = p.config.field.limits
+    for _ in range(20):
+        starts = np.c_[
+            rng.uniform(-1.0, 1.0, (10, 1)),
+            rng.uniform(-0.8, 0.8, (10, 1)),
+            rng.uniform(-np.pi, np.pi, (10, 1)),
+            rng.uniform(-1, 2, (10, 1)),
+        ]
+        goals = np.c_[rng.uniform(-1.2, 1.2, (10, 2)), rng.uniform(-np.pi, np.pi, (10, 1))]
+        obs = rng.uniform(-1.1, 1.1, (10, 9, 2)) * [1.0, 0.8]
+        run = np.where(rng.random(10) < 0.5, 0.2, 0.0)
+        batch = p.plan_batch(starts, goals, obs, run_in=run)
+        for b in range(10):
+            pts = batch[b].points[1:]  # the start is where the robot stands
+            assert (np.abs(pts[:, 0]) <= xl + 1e-9).all(), name
+            assert (np.abs(pts[:, 1]) <= yl + 1e-9).all(), name
+            assert (np.abs(pts).sum(1) <= cut + 1e-9).all(), name

@@ -1,0 +1,116 @@
+"""Striking in the physics: the ball leaves along the aim, and replanning converges.
+
+Every trial follows the documented call sequence (strike_goal -> plan -> command, every
+frame) in the pymunk world through the project's controller.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from mirosot_sim.config import load_league
+from mirosot_sim.physics import World
+from mirosot_sim.scenarios import StrikeRunner, StrikeScene, strike_scenes
+from mirosot_sim.scenarios.stats import wilson
+from mirosot_sim.team.striking import FIELD_MARGIN
+from planners import WheelSpeedController, get_planner
+
+LEAGUE = load_league("middle")
+AIM = (1.10, 0.0)  # the yellow goal's centre
+
+
+def _scene(heading: float, others=()) -> StrikeScene:
+    return StrikeScene(
+        "open",
+        0,
+        (-0.36, -0.56, heading, 0.0),
+        (0.50, 0.20, 0.0, 0.0),
+        AIM,
+        tuple((x, y, 0.0) for x, y in others),
+        (False,) * len(others),
+    )
+
+
+@pytest.mark.parametrize("name", ["bezier_like", "bezier"])
+@pytest.mark.parametrize("heading", [0.0, -2.98, math.pi, 1.5])
+def test_the_ball_leaves_along_the_aim_from_any_heading(name, heading):
+    runner = StrikeRunner(name, league=LEAGUE)
+    # the issue's two scenes: an open pitch, and two robots at rest near the way
+    for others in ((), ((0.226, -0.038), (-0.148, -0.277))):
+        r = runner.run(_scene(heading, others))
+        assert r.outcome == "hit" and abs(r.angle_deg) <= 15.0, (others, r)
+        assert r.contacts == 0 and r.time_s < 3.0
+
+
+@pytest.mark.parametrize("name", ["bezier_like", "bezier"])
+def test_a_robot_sets_off_at_once_and_never_turns_back_on_the_way(name):
+    """From rest, facing any way, and at speed either way: the robot moves off within
+    0.2 s and its direction of travel changes at most once (a robot moving away from its
+    target may brake and come back; one at rest never dithers)."""
+    world = World(LEAGUE, blue=1, yellow=0)
+    spec = world.robot
+    planner = get_planner(name, **world.pitch.planner_field(FIELD_MARGIN))
+    ctrl = WheelSpeedController(
+        wheel_radius=spec.wheel_radius,
+        axle_length=spec.axle_length,
+        max_wheel_speed=spec.max_wheel_speed,
+        max_accel=spec.max_accel,
+    )
+    goal = (0.6, 0.3, 0.4)
+    for heading in np.linspace(-math.pi, math.pi, 12, endpoint=False):
+        for v0 in (0.0, 0.8, -0.8):
+            world.reset()
+            world.place_robot("blue", 0, -0.5, -0.2, float(heading), speed=v0)
+            face, signs, set_off = 0, [], None
+            for f in range(240):
+                s = world.state()
+                r = s.robots["blue"][0]
+                v = r[3] * math.cos(r[2]) + r[4] * math.sin(r[2])
+                path = planner.plan((r[0], r[1], r[2], v), goal, None, face=face)
+                face = path.face
+                left, right = ctrl.command(path, r[:3], v, 0.0, world.control_dt, r[5])
+                world.set_wheel_speeds("blue", 0, left, right)
+                world.step(1)
+                after = world.state().robots["blue"][0]
+                moved = math.hypot(after[0] + 0.5, after[1] + 0.2)
+                if set_off is None and moved > 0.005:
+                    set_off = f * world.control_dt
+                v = after[3] * math.cos(after[2]) + after[4] * math.sin(after[2])
+                if abs(v) > 0.1:
+                    signs.append(v > 0)
+            changes = sum(a != b for a, b in zip(signs, signs[1:], strict=False))
+            note = f"heading {heading:.2f} speed {v0}"
+            assert set_off is not None and set_off <= 0.2, note
+            assert changes <= (0 if v0 == 0.0 else 1), note
+            end = world.state().robots["blue"][0]
+            assert math.hypot(end[0] - goal[0], end[1] - goal[1]) < 0.05, note
+
+
+SUITE = 60  # scenes per family here; scripts/bench_strike.py runs the full suite
+
+
+@pytest.fixture(scope="module")
+def strikes():
+    out = {}
+    for name in ("bezier_like", "univector"):
+        runner = StrikeRunner(name, league=LEAGUE)
+        out[name] = [runner.run(s) for f in ("open", "wall") for s in strike_scenes(SUITE, f)]
+    return out
+
+
+def test_on_the_strike_suite_the_bezier_planner_hits_where_it_aims(strikes):
+    valid = [r for r in strikes["bezier_like"] if r.outcome != "void"]
+    hits30 = sum(r.success(30) for r in valid)
+    p, lo, hi = wilson(hits30, len(valid))
+    # bounds from the measured rates (scripts/bench_strike.py) with room for the sample
+    assert p >= 0.75, p
+    assert sum(r.contacts for r in valid) / len(valid) <= 0.15
+    assert all(r.outcome in ("hit", "off_angle", "timeout", "stalled") for r in valid)
+
+
+def test_the_bezier_planner_beats_the_univector_baseline_on_the_same_scenes(strikes):
+    ok = {n: sum(r.success(30) for r in rs if r.outcome != "void") for n, rs in strikes.items()}
+    assert ok["bezier_like"] > ok["univector"]
