@@ -15,6 +15,7 @@ CASES = [
             "mirosot_sim.referee",
             "mirosot_sim.team",
             "mirosot_sim.match",
+            "mirosot_sim.render",
             "mirosot_sim.cli",
             "gymnasium",
             "pygame",
@@ -26,6 +27,7 @@ CASES = [
         [
             "mirosot_sim.team",
             "mirosot_sim.match",
+            "mirosot_sim.render",
             "mirosot_sim.cli",
             "gymnasium",
             "pygame",
@@ -34,9 +36,44 @@ CASES = [
     ),
     (
         "mirosot_sim.team",
-        ["mirosot_sim.referee", "mirosot_sim.match", "mirosot_sim.cli", "gymnasium", "pygame"],
+        [
+            "mirosot_sim.referee",
+            "mirosot_sim.match",
+            "mirosot_sim.render",
+            "mirosot_sim.cli",
+            "gymnasium",
+            "pygame",
+        ],
     ),
-    ("mirosot_sim.match", ["mirosot_sim.cli", "gymnasium", "pygame"]),
+    ("mirosot_sim.match", ["mirosot_sim.render", "mirosot_sim.cli", "gymnasium", "pygame"]),
+    # what a viewer draws: snapshots only
+    (
+        "mirosot_sim.frame",
+        [
+            "pymunk",
+            "pygame",
+            "mirosot_sim.physics",
+            "mirosot_sim.referee",
+            "mirosot_sim.team",
+            "mirosot_sim.match",
+            "mirosot_sim.cli",
+            "gymnasium",
+        ],
+    ),
+    # rendering reads snapshots and never touches pymunk
+    (
+        "mirosot_sim.render",
+        [
+            "pymunk",
+            "mirosot_sim.physics",
+            "mirosot_sim.referee",
+            "mirosot_sim.team",
+            "mirosot_sim.match",
+            "mirosot_sim.cli",
+            "gymnasium",
+            "planners",
+        ],
+    ),
 ]
 
 

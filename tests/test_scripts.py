@@ -46,6 +46,10 @@ def test_benchmarks_run(tmp_path):
     assert "middle" in out and "x bare" in out
     out = run(str(SCRIPTS / "bench_match.py"), "--league", "small", "--seconds", "2")
     assert "x real time" in out and "bare physics" in out
+    out = run(
+        str(SCRIPTS / "bench_render.py"), "--seconds", "1", "--frames", "20", "--widths", "200"
+    )
+    assert "draw()" in out and "bare pitch" in out
     out = run(str(SCRIPTS / "bench_planners.py"), "--repeats", "3")
     assert "kernels:" in out and "bezier_like" in out and "joint call" in out
     if "compiled by numba" in out:  # the numpy reference is timed beside the kernels
