@@ -74,6 +74,22 @@ CASES = [
             "planners",
         ],
     ),
+    # a replay reads anywhere: numpy alone
+    (
+        "mirosot_sim.replay",
+        [
+            "pymunk",
+            "pygame",
+            "mirosot_sim.physics",
+            "mirosot_sim.referee",
+            "mirosot_sim.team",
+            "mirosot_sim.match",
+            "mirosot_sim.render",
+            "mirosot_sim.cli",
+            "gymnasium",
+            "planners",
+        ],
+    ),
 ]
 
 

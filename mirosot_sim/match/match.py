@@ -35,11 +35,13 @@ class Match:
         planners: dict[str, str | Sequence[str]],
         seed: int = 0,
         planner_params: dict[str, dict] | None = None,
+        record: bool = False,
     ):
         self.world = world
         self.seed = seed
         self.rng = np.random.default_rng(seed)
         params = planner_params if planner_params is not None else load_planner_params()
+        self.planner_params = params
         ctrl = {
             k: v
             for k, v in params.get("controller", {}).items()
@@ -73,6 +75,12 @@ class Match:
         self.wall_seconds = 0.0
         self.referee.start()
         accel.warm_up()  # compiling is not play: keep it out of the clocks
+        # whatever is set here is called at the end of every step (a replay recorder)
+        self.recorder = None
+        if record:
+            from mirosot_sim.replay.recorder import Recorder
+
+            self.recorder = Recorder(self)
 
     @classmethod
     def from_config(
@@ -83,15 +91,16 @@ class Match:
         seed: int = 0,
         blue_size: int | None = None,
         yellow_size: int | None = None,
+        record: bool = False,
     ) -> Match:
         """A match in a league (name or TOML path) between two planners (registry names,
-        one per team or one per robot)."""
+        one per team or one per robot); ``record``: keep a replay (``match.recorder``)."""
         if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
             raise ValueError(f"seed must be a whole number >= 0, got {seed!r}")
         cfg = league if isinstance(league, LeagueConfig) else load_league(league)
         world = World(cfg, blue=blue_size, yellow=yellow_size)
         world.reset(seed=seed)
-        return cls(world, {"blue": blue, "yellow": yellow}, seed=seed)
+        return cls(world, {"blue": blue, "yellow": yellow}, seed=seed, record=record)
 
     @property
     def finished(self) -> bool:
@@ -131,6 +140,8 @@ class Match:
         events = ref.update(after)
         if events:
             world.set_score(ref.score)
+        if self.recorder is not None:
+            self.recorder.capture(self, events)
         self.wall_seconds += time.perf_counter() - t0
         return events
 
