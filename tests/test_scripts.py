@@ -50,6 +50,10 @@ def test_benchmarks_run(tmp_path):
         str(SCRIPTS / "bench_render.py"), "--seconds", "1", "--frames", "20", "--widths", "200"
     )
     assert "draw()" in out and "bare pitch" in out
+    out = run(
+        str(SCRIPTS / "bench_video.py"), "--league", "small", "--seconds", "2", "--width", "200"
+    )
+    assert "drawing alone" in out and "x real time" in out and "bytes a row" in out
     out = run(str(SCRIPTS / "bench_planners.py"), "--repeats", "3")
     assert "kernels:" in out and "bezier_like" in out and "joint call" in out
     if "compiled by numba" in out:  # the numpy reference is timed beside the kernels

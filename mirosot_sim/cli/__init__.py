@@ -6,7 +6,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from mirosot_sim.cli import match, scene
+from mirosot_sim.cli import match, render, scene, verify, watch
 from mirosot_sim.config import ConfigError
 
 
@@ -34,6 +34,9 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(title="commands", metavar="COMMAND", parser_class=_Parser)
     match.add_parser(sub)
     scene.add_parser(sub)
+    render.add_parser(sub)
+    watch.add_parser(sub)
+    verify.add_parser(sub)
     return parser
 
 
@@ -48,7 +51,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except UsageError as exc:
         print(str(exc), file=sys.stderr)
         return 2
-    except (ConfigError, ValueError, FileNotFoundError) as exc:
+    except verify.CannotVerify as exc:
+        print(f"mirosot: {exc}", file=sys.stderr)
+        return 2
+    except (ConfigError, ValueError, OSError) as exc:  # bad input, unreadable or unwritable
         print(f"mirosot: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

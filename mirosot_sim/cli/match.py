@@ -5,9 +5,12 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import sys
 from collections import Counter
+from pathlib import Path
 
 from mirosot_sim.cli.progress import COMPILING, Progress, note_if_slow
+from mirosot_sim.cli.replays import clock, megabytes
 from mirosot_sim.cli.table import format_table
 from mirosot_sim.match import Match, MatchResult
 from mirosot_sim.state import TEAMS
@@ -37,12 +40,22 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         action="store_true",
         help="print only the result, as JSON, to stdout (progress goes to stderr)",
     )
+    p.add_argument(
+        "--replay",
+        metavar="FILE",
+        default=None,
+        help="record the match to a replay file (e.g. match.mrsreplay) for 'mirosot render', "
+        "'watch' and 'verify'",
+    )
+    p.add_argument(
+        "--watch",
+        action="store_true",
+        help="follow the match in a window as it is played (real time; space pauses, +/- "
+        "speed, q quits and ends the match there)",
+    )
+    p.add_argument("--width", type=int, default=900, help="--watch window width (default 900)")
+    p.add_argument("--max-frames", type=int, default=None, help=argparse.SUPPRESS)  # for tests
     p.set_defaults(run=run)
-
-
-def clock(seconds: float) -> str:
-    m, s = divmod(int(seconds), 60)
-    return f"{m}:{s:02d}"
 
 
 def run(args: argparse.Namespace) -> int:
@@ -50,10 +63,46 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError(f"--seconds must be a finite number >= 0, got {args.seconds}")
     if args.seed < 0:
         raise ValueError(f"--seed must be >= 0, got {args.seed}")
+    if args.replay is not None:
+        check_writable(args.replay)
     with note_if_slow(COMPILING):
-        match = Match.from_config(args.league, blue=args.blue, yellow=args.yellow, seed=args.seed)
+        match = Match.from_config(
+            args.league,
+            blue=args.blue,
+            yellow=args.yellow,
+            seed=args.seed,
+            record=args.replay is not None,
+        )
+    try:
+        result = watch(match, args) if args.watch else play(match, args.seconds)
+    finally:  # an interrupted match still leaves its replay so far
+        if args.replay is not None:
+            outcome = {"score": match.referee.score, "finished": match.finished}
+            replay = match.recorder.save(args.replay, result=outcome)
+            print(
+                f"replay: {args.replay} ({len(replay)} rows, {megabytes(args.replay)})",
+                file=sys.stderr,
+            )
+    if args.json:
+        print(json.dumps(result.to_dict(), indent=2, allow_nan=False))
+    else:
+        print(summary(result))
+    return 0
+
+
+def check_writable(path: str) -> None:
+    """Fail before playing, not after, when the replay cannot be written."""
+    parent = Path(path).resolve().parent
+    if not parent.is_dir():
+        raise FileNotFoundError(f"--replay {path}: no such directory {parent}")
+    if Path(path).is_dir():
+        raise ValueError(f"--replay {path} is a directory")
+
+
+def play(match: Match, seconds: float | None) -> MatchResult:
+    """The match headless, with a progress bar."""
     rules = match.world.league.rules
-    total = rules.half_seconds * rules.halves if args.seconds is None else args.seconds
+    total = rules.half_seconds * rules.halves if seconds is None else seconds
     total = min(total, rules.half_seconds * rules.halves)
     with Progress(total, "match") as bar:
 
@@ -65,12 +114,17 @@ def run(args: argparse.Namespace) -> int:
                 f"{sim / max(wall, 1e-9):5.1f}x real time",
             )
 
-        result = match.run(seconds=args.seconds, progress=show)
-    if args.json:
-        print(json.dumps(result.to_dict(), indent=2, allow_nan=False))
-    else:
-        print(summary(result))
-    return 0
+        return match.run(seconds=seconds, progress=show)
+
+
+def watch(match: Match, args: argparse.Namespace) -> MatchResult:
+    """The match in a window, in step with it; closing the window ends the match there."""
+    from mirosot_sim.render import Renderer, Window, follow
+
+    renderer = Renderer.for_league(match.world.league, width=args.width)
+    with Window(renderer, title="mirosot match") as window:
+        follow(window, match, until=args.seconds, max_frames=args.max_frames)
+    return match.result()
 
 
 def speed(result: MatchResult) -> str:

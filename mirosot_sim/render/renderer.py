@@ -6,6 +6,7 @@ Only snapshots are read (:class:`~mirosot_sim.frame.Frame`): nothing here knows 
 
 from __future__ import annotations
 
+import functools
 import math
 import sys
 
@@ -25,6 +26,35 @@ BANNER_SECONDS = 2.0  # a call is shown large over the pitch this long after it 
 _RGB_MASKS = (
     (0xFF, 0xFF00, 0xFF0000, 0) if sys.byteorder == "little" else (0xFF0000, 0xFF00, 0xFF, 0)
 )
+
+
+SMOOTH_BELOW = 16  # paths of fewer points are drawn as a curve through them
+
+
+@functools.lru_cache(maxsize=8)
+def smoothing_matrix(k: int, steps: int = 4) -> np.ndarray:
+    """((k-1)·steps + 1, k): points of the Catmull-Rom curve through k points, ``steps`` per
+    segment, as weights of the points (the curve is linear in them). The end tangents come
+    from points mirrored beyond the ends."""
+    u = np.arange(steps) / steps
+    basis = 0.5 * np.stack(
+        [-(u**3) + 2 * u**2 - u, 3 * u**3 - 5 * u**2 + 2, -3 * u**3 + 4 * u**2 + u, u**3 - u**2],
+        axis=1,
+    )  # (steps, 4): weights of p[i-1], p[i], p[i+1], p[i+2]
+    out = np.zeros(((k - 1) * steps + 1, k))
+    for i in range(k - 1):
+        rows = out[i * steps : (i + 1) * steps]
+        for j, w in zip((i - 1, i, i + 1, i + 2), basis.T, strict=True):
+            if j < 0:  # the mirror 2·p[0] - p[1]
+                rows[:, 0] += 2 * w
+                rows[:, 1] -= w
+            elif j >= k:  # the mirror 2·p[k-1] - p[k-2]
+                rows[:, k - 1] += 2 * w
+                rows[:, k - 2] -= w
+            else:
+                rows[:, j] += w
+    out[-1, k - 1] = 1.0
+    return out
 
 
 def rgb_surface(size: tuple[int, int]) -> pygame.Surface:
@@ -223,7 +253,13 @@ class Renderer:
 
     def _draw_plan(self, c: pygame.Surface, frame: Frame, team: str) -> None:
         colour = C.PATH[team]
-        for path in frame.paths.get(team, ()):
+        paths = frame.paths.get(team, ())
+        lengths = {len(p) for p in paths}
+        if len(lengths) == 1 and 3 <= min(lengths) < SMOOTH_BELOW:
+            # a few samples of a smooth path (a replay keeps 8): draw a curve through them
+            curve = smoothing_matrix(min(lengths))
+            paths = np.matmul(curve, np.stack(paths))
+        for path in paths:
             if len(path) >= 2:
                 pygame.draw.lines(c, colour, False, self.to_px(path).tolist(), self._line)
         targets = frame.targets.get(team)

@@ -41,6 +41,8 @@ class Window:
         pygame.display.set_caption(title)
         self._clock = pygame.time.Clock()
         self.open = True
+        # SDL's dummy driver: drawn, never shown, and nobody there to close it
+        self.headless = pygame.display.get_driver() in ("dummy", "offscreen")
 
     def __enter__(self) -> Window:
         return self

@@ -163,3 +163,16 @@ def test_a_live_match_frame_carries_roles_targets_and_paths():
     assert frame.call == "KICK-OFF blue" and frame.call_age == pytest.approx(3 / 60)
     img = Renderer.for_league(match.world.league, width=320).draw(frame)
     assert img.shape[1] == 320
+
+
+def test_short_paths_are_drawn_as_a_curve_through_their_points():
+    from mirosot_sim.render.renderer import smoothing_matrix
+
+    w = smoothing_matrix(8)
+    assert w.shape == (29, 8) and np.allclose(w.sum(axis=1), 1.0)  # an affine combination
+    points = np.column_stack([np.linspace(-0.5, 0.5, 8), 0.4 * np.linspace(-1, 1, 8) ** 2])
+    curve = w @ points
+    assert np.allclose(curve[::4], points)  # through every point
+    line = np.column_stack([np.linspace(0, 1, 8), np.linspace(0, 2, 8)])
+    assert np.allclose((w @ line)[:, 1], 2 * (w @ line)[:, 0])  # a straight path stays straight
+    assert np.abs(curve[:, 1] - 0.4 * (curve[:, 0] / 0.5) ** 2).max() < 0.005  # the parabola

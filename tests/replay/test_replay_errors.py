@@ -8,6 +8,7 @@ import zipfile
 import numpy as np
 import pytest
 
+from mirosot_sim.cli import main
 from mirosot_sim.replay import ReplayError, load, save
 from mirosot_sim.replay import io as replay_io
 
@@ -144,3 +145,16 @@ def test_a_write_killed_half_way_leaves_the_old_file_and_no_debris(replay_file, 
     assert sorted(p.name for p in path.parent.iterdir()) == [path.name]  # no temporary files
     monkeypatch.undo()
     assert load(path).arrays["t"].shape == replay.arrays["t"].shape
+
+
+@pytest.mark.parametrize("command", [["verify"], ["watch"], ["render", "-o", "x.mp4"]])
+def test_the_commands_report_a_bad_file_on_one_line_with_status_2(
+    replay_file, tmp_path, capsys, command
+):
+    _, path = replay_file
+    cut = tmp_path / "cut.mrsreplay"
+    cut.write_bytes(path.read_bytes()[:1000])
+    assert main([command[0], str(cut), *command[1:]]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "not a replay file" in err
+    assert "Traceback" not in err

@@ -141,3 +141,17 @@ def test_a_10_minute_5_a_side_replay_stays_under_30_mb(tmp_path):
     ten_minutes = 10 * 60 * 60 + 1
     print(f"{per_row:.0f} bytes a row: {(early_bytes + per_row * ten_minutes) / 1e6:.1f} MB")
     assert per_row > 100 and early_bytes + per_row * ten_minutes < 30e6
+
+
+def test_the_readme_lists_every_array_as_stored():
+    from pathlib import Path
+
+    from mirosot_sim.replay import ACTION_FIELDS
+
+    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text()
+    for name, f in {**FIELDS, **ACTION_FIELDS}.items():
+        lead = "S" if name in ACTION_FIELDS else "F"
+        shape = ", ".join([lead, *map(str, f.shape)])
+        row = f"| `{name}` | {np.dtype(f.dtype).name} | ({shape}) | {f.codec} | {f.doc} |"
+        assert row in readme, row
+    assert f"### The replay format (version {VERSION})" in readme

@@ -6,7 +6,8 @@ from __future__ import annotations
 import pytest
 from conftest import record
 
-from mirosot_sim.replay import Replay
+from mirosot_sim.cli import main
+from mirosot_sim.replay import Replay, save
 from mirosot_sim.replay.recorder import Recorder
 from mirosot_sim.replay.verify import CHUNK, verify
 
@@ -86,3 +87,19 @@ def test_a_recording_started_mid_match_verifies():
     assert replay.meta["start_frame"] == 24
     assert verify(replay).identical
     assert verify(tampered(replay, "t", (CHUNK + 3,), 1e-12)).difference.row == CHUNK + 3
+
+
+def test_the_command_exits_0_when_identical_and_1_with_the_first_difference(
+    recorded, tmp_path, capsys
+):
+    _, replay = recorded
+    save(replay, tmp_path / "ok.mrsreplay")
+    save(tampered(replay, "robots", (30, 2, 0), 1e-12), tmp_path / "bad.mrsreplay")
+    assert main(["verify", str(tmp_path / "ok.mrsreplay")]) == 0
+    out = capsys.readouterr().out
+    assert f"identical: all {len(replay)} rows" in out
+    assert main(["verify", str(tmp_path / "bad.mrsreplay")]) == 1
+    out = capsys.readouterr().out.splitlines()
+    assert out[-2].startswith("differs: row 30 (t = 0.5000 s): robots blue 2 x: replay ")
+    assert out[-1] == f"(30 rows and {len(replay.events)} calls matched before it)"
+    assert len(out) == 3

@@ -3,6 +3,11 @@ seeded episode verifies by playing it again."""
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+from pathlib import Path
+
 import gymnasium
 import numpy as np
 import pytest
@@ -76,3 +81,19 @@ def test_an_unseeded_episode_cannot_be_verified_and_says_why(env):
     env.reset(seed=2)
     with pytest.raises(CannotRerun, match="reset without a seed"):
         verify(env.last_replay)
+
+
+def test_an_env_that_is_not_registered_here_cannot_be_verified(env, tmp_path):
+    play(env, seed=3, steps=12)
+    path = env.last_path
+    # a fresh interpreter that cannot import the stand-in env's module
+    run = subprocess.run(
+        [str(Path(sys.executable).with_name("mirosot")), "verify", str(path)],
+        capture_output=True,
+        text=True,
+        env=dict(os.environ, SDL_VIDEODRIVER="dummy"),
+        timeout=300,
+    )
+    assert run.returncode == 2, run.stderr
+    assert "cannot verify" in run.stderr and ENV_ID in run.stderr
+    assert len(run.stderr.strip().splitlines()) == 1 and "Traceback" not in run.stderr
