@@ -55,6 +55,14 @@ def league_dict(league) -> dict[str, Any]:
     return out
 
 
+def code_used(world) -> dict[str, str]:
+    """Which code plays: the compiled kernels or the numpy reference, per part."""
+    return {
+        "planners": "compiled" if accel.enabled() else "numpy",
+        "physics": "compiled" if world.compiled else "numpy",
+    }
+
+
 def match_meta(match) -> dict[str, Any]:
     """What a replay says about the match it holds: enough to play it again."""
     world = match.world
@@ -73,11 +81,7 @@ def match_meta(match) -> dict[str, Any]:
         "start_frame": world.frame,
         "path_points": PATH_POINTS,
         "roles": ROLE_NAMES,
-        "code": {
-            "planners": "compiled" if accel.enabled() else "numpy",
-            "physics": "compiled" if world.compiled else "numpy",
-            "MIROSOT_NUMPY": os.environ.get("MIROSOT_NUMPY", ""),
-        },
+        "code": {**code_used(world), "MIROSOT_NUMPY": os.environ.get("MIROSOT_NUMPY", "")},
         "versions": versions(),
         "platform": {"system": platform.system(), "machine": platform.machine()},
     }
@@ -97,7 +101,6 @@ class Recorder:
         self.meta["path_points"] = self.k = int(path_points)
         self._n = world.n_robots
         self._offset = {"blue": 0, "yellow": world.team_sizes["blue"]}
-        self._cap = 0
         self._buf: dict[str, np.ndarray] = {}
         self.rows = 0
         self._actions: list[np.ndarray] = []

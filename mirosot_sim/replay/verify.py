@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from mirosot_sim.replay.recorder import Recorder, versions
+from mirosot_sim.replay.recorder import Recorder, code_used, versions
 from mirosot_sim.replay.replay import FIELDS, Replay
 
 COLUMNS = {
@@ -93,15 +93,6 @@ def environment_notes(meta: dict[str, Any], code: dict[str, str]) -> list[str]:
 # --- re-running ---------------------------------------------------------------------------
 
 
-def _code_here(world) -> dict[str, str]:
-    from planners import accel
-
-    return {
-        "planners": "compiled" if accel.enabled() else "numpy",
-        "physics": "compiled" if world.compiled else "numpy",
-    }
-
-
 class _MatchRerun:
     """The replay's match, built as ``Match.from_config`` builds it, recording from the
     frame the replay starts at."""
@@ -121,7 +112,7 @@ class _MatchRerun:
             self.match.step()
         self.recorder = Recorder(self.match, path_points=meta["path_points"])
         self.match.recorder = self.recorder
-        self.code = _code_here(world)
+        self.code = code_used(world)
 
     def advance(self) -> bool:
         if self.match.finished:
@@ -167,7 +158,7 @@ class _EnvRerun:
         self.actions = replay.arrays["actions"]
         self.step = 0
         self.done = False
-        self.code = _code_here(self.env.unwrapped.match.world)
+        self.code = code_used(self.env.unwrapped.match.world)
 
     def advance(self) -> bool:
         if self.done or self.step >= len(self.actions):
