@@ -2,7 +2,9 @@
 
 The match calls ``recorder.capture(match, events)`` at the end of every ``step()``; the
 recorder copies the new state into growing arrays and the plan the teams made this frame
-into the row before (the state it was made from), quantised as the format stores it.
+into the row before (the state it was made from). Targets and paths are kept as float32
+while recording and rounded to the stored units in one pass when they are read out:
+rounding them every frame cost a match about 5 % more.
 """
 
 from __future__ import annotations
@@ -32,6 +34,9 @@ from mirosot_sim.team.roles import Role
 from planners import accel
 
 ROLE_NAMES = [r.name.lower() for r in sorted(Role)]  # index = the stored role number
+
+# drawn-only arrays, held as float32 in metres and radians until read out
+_ROUNDED = {"targets": (TARGET_UNIT, 2e9), "paths": (PATH_UNIT, 32767.0)}
 
 # the packages whose code decides how a match plays (a re-run elsewhere may differ)
 PACKAGES = ("mirosot-sim", "numpy", "pymunk", "numba")
@@ -122,7 +127,8 @@ class Recorder:
 
     def _grow(self, cap: int) -> None:
         for name, f in FIELDS.items():
-            new = np.zeros((cap, *self._shape(name)), dtype=f.dtype)
+            dtype = np.float32 if name in _ROUNDED else f.dtype
+            new = np.zeros((cap, *self._shape(name)), dtype=dtype)
             if name == "roles":
                 new[:] = -1
             if name in self._buf:
@@ -166,16 +172,16 @@ class Recorder:
             return  # no plan, or not one for every robot (an agent drives them)
         b = self._buf
         b["roles"][row, o : o + n] = [int(r) for r in plan.roles]
-        b["targets"][row, o : o + n] = self._quantise(plan.goals[:, :3], TARGET_UNIT, 2e9)
+        b["targets"][row, o : o + n] = plan.goals[:, :3]
         dest = b["paths"][row]
         for batch, idx in plan.batches:
             points = getattr(batch, "points", None)
             if points is None:  # a list of Path objects: the slow way
                 rows = range(len(batch)) if idx is None else idx
                 for j, i in enumerate(rows):
-                    dest[o + i] = self._quantise(self._sample(batch[j].points[None]), PATH_UNIT)[0]
+                    dest[o + i] = self._sample(batch[j].points[None])[0]
                 continue
-            picked = self._quantise(self._sample(points, getattr(batch, "count", None)), PATH_UNIT)
+            picked = self._sample(points, getattr(batch, "count", None))
             if idx is None:
                 dest[o : o + len(picked)] = picked
             else:
@@ -194,12 +200,6 @@ class Recorder:
         pick = np.rint(np.linspace(0.0, 1.0, self.k)[None] * last).astype(int)
         return np.take_along_axis(points, pick[:, :, None], axis=1)
 
-    @staticmethod
-    def _quantise(values: np.ndarray, unit: float, most: float = 32767.0) -> np.ndarray:
-        """Whole multiples of ``unit``, clipped to ±``most`` (the stored integer's range)."""
-        q = np.rint(np.asarray(values, dtype=float) / unit)
-        return np.clip(q, -most, most, out=q)
-
     @property
     def action_rows(self) -> np.ndarray:
         """The row each recorded action was taken at."""
@@ -208,13 +208,22 @@ class Recorder:
     # --- the result -----------------------------------------------------------------------
 
     def columns(self, start: int = 0, stop: int | None = None) -> dict[str, np.ndarray]:
-        """Rows ``start:stop`` of every array as stored (views of the buffers)."""
+        """Rows ``start:stop`` of every array as the file stores them (targets and paths
+        rounded to their units, the others views of the buffers)."""
         stop = self.rows if stop is None else min(stop, self.rows)
-        return {name: a[start:stop] for name, a in self._buf.items()}
+        out = {}
+        for name, a in self._buf.items():
+            part = a[start:stop]
+            if name in _ROUNDED:
+                unit, most = _ROUNDED[name]
+                q = np.rint(part.astype(np.float64) / unit)
+                part = np.clip(q, -most, most, out=q).astype(FIELDS[name].dtype)
+            out[name] = part
+        return out
 
     def replay(self, result: dict[str, Any] | None = None) -> Replay:
         """What has been recorded so far, as a :class:`Replay` (copies)."""
-        arrays = {name: a.copy() for name, a in self.columns().items()}
+        arrays = {name: np.array(a) for name, a in self.columns().items()}
         if self._actions or "env" in self.meta:
             width = self._actions[0].size if self._actions else 0
             arrays["actions"] = (

@@ -45,11 +45,11 @@ def test_each_row_holds_the_plan_made_from_it(recorded):
     last = match.teams["blue"].last  # made from the next-to-last row
     frame = replay.frame(rows - 2)
     assert frame.roles["blue"] == tuple(r.name.lower() for r in last.roles)
-    assert np.abs(frame.targets["blue"] - last.goals).max() <= 0.5e-4 + 1e-12
+    assert np.abs(frame.targets["blue"] - last.goals).max() <= 0.5e-4 + 1e-6  # rounded
     for got, path in zip(frame.paths["blue"], last.paths, strict=True):
         assert got.shape == (PATH_POINTS, 2)
-        assert np.abs(got[0] - path[0]).max() <= 0.5e-3 + 1e-12  # starts where it started
-        assert np.abs(got[-1] - path[-1]).max() <= 0.5e-3 + 1e-12  # and ends where it ended
+        assert np.abs(got[0] - path[0]).max() <= 0.5e-3 + 1e-6  # starts where it started
+        assert np.abs(got[-1] - path[-1]).max() <= 0.5e-3 + 1e-6  # and ends where it ended
     assert replay.frame(rows - 1).paths == {}  # no plan: nothing drawn
 
 
