@@ -31,7 +31,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from mirosot_sim.replay.verify import CannotRerun, verify
+    from mirosot_sim.replay.verify import CannotRerun, rerun, verify
 
     replay = load(args.file)
     print(f"verify {describe(args.file, replay)}")
@@ -44,12 +44,17 @@ def run(args: argparse.Namespace) -> int:
         sys.stdout.flush()
 
     try:
-        with note_if_slow(COMPILING), Progress(len(replay), "verify") as bar:
-            verdict = verify(
-                replay, progress=lambda rows: bar.update(rows, f"row {rows}"), notes=notes
-            )
+        with note_if_slow(COMPILING):  # building the match compiles the kernels, once
+            again = rerun(replay)
     except CannotRerun as exc:
         raise CannotVerify(f"cannot verify {args.file}: {exc}") from None
+    with Progress(len(replay), "verify") as bar:
+        verdict = verify(
+            replay,
+            progress=lambda rows: bar.update(rows, f"row {rows}"),
+            notes=notes,
+            run=again,
+        )
     if verdict.identical:
         print(
             f"identical: all {verdict.rows} rows and {verdict.events} referee calls match "

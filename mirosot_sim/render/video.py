@@ -20,7 +20,10 @@ from pathlib import Path
 import numpy as np
 
 FORMATS = (".mp4", ".gif")
-PRESET = "superfast"  # x264's speed against size (ultrafast ... veryslow); see bench_video
+# x264's speed against size: ultrafast takes ~70 % of superfast's CPU for ~1.35x the bytes
+# at crf 26 (the same error against the drawn frames); a long render is the case to serve
+PRESET = "ultrafast"
+CRF = 26
 PIPE_BYTES = 1 << 20  # a 1 MB pipe (Linux): half the copying cost of the default 64 kB
 _F_SETPIPE_SZ = 1031
 
@@ -32,7 +35,7 @@ class VideoError(OSError):
 def _codec_args(suffix: str, preset: str) -> list[str]:
     if suffix == ".mp4":
         return [
-            "-c:v", "libx264", "-preset", preset, "-crf", "23", "-pix_fmt", "yuv420p",
+            "-c:v", "libx264", "-preset", preset, "-crf", str(CRF), "-pix_fmt", "yuv420p",
             "-movflags", "+faststart", "-f", "mp4",
         ]  # fmt: skip
     graph = (

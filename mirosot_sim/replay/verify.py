@@ -253,11 +253,13 @@ def verify(
     replay: Replay,
     progress: Callable[[int], None] | None = None,
     notes: Callable[[list[str]], None] | None = None,
+    run=None,
 ) -> Verdict:
     """Re-run ``replay``'s match and compare it row by row; ``notes`` first receives how
-    this machine's code differs from the replay's, ``progress`` the rows checked so far.
-    Raises :class:`CannotRerun` when the replay holds no way to play its match again."""
-    run = rerun(replay)
+    this machine's code differs from the replay's, ``progress`` the rows checked so far;
+    ``run``: a :func:`rerun` of it already built. Raises :class:`CannotRerun` when the
+    replay holds no way to play its match again."""
+    run = rerun(replay) if run is None else run
     if notes is not None:
         notes(environment_notes(replay.meta, run.code))
     rec, total, sizes = run.recorder, len(replay), replay.team_sizes
