@@ -65,12 +65,9 @@ def rgb_surface(size: tuple[int, int]) -> pygame.Surface:
 def rgb_array(surface: pygame.Surface) -> np.ndarray:
     """A copy of an :func:`rgb_surface`'s pixels, (H, W, 3) uint8."""
     w, h = surface.get_size()
-    buf = surface.get_buffer()  # locks the surface while it lives
-    try:
-        rows = np.frombuffer(buf, dtype=np.uint8).reshape(h, surface.get_pitch())
-        return rows[:, : 3 * w].reshape(h, w, 3).copy()
-    finally:
-        del buf  # the copy keeps no reference: unlock now, not when collected
+    # the buffer locks the surface while it lives: it goes with ``rows`` on return
+    rows = np.frombuffer(surface.get_buffer(), dtype=np.uint8).reshape(h, surface.get_pitch())
+    return rows[:, : 3 * w].reshape(h, w, 3).copy()
 
 
 class Renderer:

@@ -235,6 +235,11 @@ def _check_arrays(arrays: dict[str, np.ndarray], meta: dict[str, Any], where: st
             raise ReplayError(f"{where}: corrupt replay (action rows out of order or range)")
     if not np.isfinite(arrays["t"]).all() or (np.diff(arrays["t"]) <= 0).any():
         raise ReplayError(f"{where}: corrupt replay (times not increasing)")
+    names, roles = meta["roles"], arrays["roles"]
+    if not (isinstance(names, list) and all(isinstance(n, str) for n in names)):
+        raise ReplayError(f"{where}: corrupt replay (role names {names!r})")
+    if roles.size and not (roles.min() >= -1 and roles.max() < len(names)):
+        raise ReplayError(f"{where}: corrupt replay (roles outside the {len(names)} named)")
 
 
 def _check_events(events: Any, rows: int, where: str) -> None:

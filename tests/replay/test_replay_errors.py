@@ -96,6 +96,9 @@ def test_inconsistent_contents(replay_file, tmp_path):
     bad = tmp_path / "league.mrsreplay"
     rewrite_header(path, bad, league={"name": "x", "team_size": 99})
     refused(bad, "corrupt replay (league", "team_size")
+    bad = tmp_path / "roles.mrsreplay"
+    rewrite_header(path, bad, roles=["goalkeeper"])
+    refused(bad, "corrupt replay (roles outside")
     bad = tmp_path / "events.mrsreplay"
     rewrite_header(path, bad, events=[{"t": 0, "kind": "goal"}])
     refused(bad, "corrupt replay (event 0")
