@@ -9,18 +9,19 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
 
 from mirosot_sim.config import LeagueConfig, load_league, load_planner_params
+from mirosot_sim.match.commands import Command, Overrides, validate
 from mirosot_sim.match.result import MatchResult
 from mirosot_sim.match.stats import StatsKeeper
 from mirosot_sim.physics import World
 from mirosot_sim.referee import Referee
 from mirosot_sim.state import TEAMS, WorldState
-from mirosot_sim.team import Team, drive, plan_teams
+from mirosot_sim.team import Role, Team, drive, plan_teams
 from planners import accel
 
 ProgressFn = Callable[[float, float], None]  # (sim seconds, wall seconds)
@@ -35,20 +36,35 @@ class Match:
         planners: dict[str, str | Sequence[str]],
         seed: int = 0,
         planner_params: dict[str, dict] | None = None,
+        roles: dict[str, Sequence[Role]] | None = None,
     ):
         self.world = world
         self.seed = seed
         self.rng = np.random.default_rng(seed)
-        params = planner_params if planner_params is not None else load_planner_params()
+        self._params = planner_params if planner_params is not None else load_planner_params()
+        self._roles = dict(roles or {})  # fixed roles per team (drills), else assigned
+        lg = world.league
+        self.planners = {
+            t: planners[t] if isinstance(planners[t], str) else ",".join(planners[t]) for t in TEAMS
+        }
+        self._planner_specs = {t: planners[t] for t in TEAMS}
+        self._build_teams()
+        self.referee = Referee(world)
+        self.noise_xy = lg.match.vision_noise_mm / 1000.0
+        self.noise_th = math.radians(lg.match.vision_noise_deg)
+        self.wall_seconds = 0.0
+        self.referee.start()
+        accel.warm_up()  # compiling is not play: keep it out of the clocks
+
+    def _build_teams(self) -> None:
+        """Fresh teams and statistics (cheap: the compiled kernels are shared, not rebuilt)."""
+        world, params = self.world, self._params
         ctrl = {
             k: v
             for k, v in params.get("controller", {}).items()
             if k not in ("wheel_radius", "axle_length", "max_wheel_speed", "max_accel")
         }
-        lg, spec = world.league, world.robot
-        self.planners = {
-            t: planners[t] if isinstance(planners[t], str) else ",".join(planners[t]) for t in TEAMS
-        }
+        spec = world.robot
         self.teams = {
             t: Team(
                 t,
@@ -56,23 +72,39 @@ class Match:
                 world.pitch,
                 spec,
                 world.ball_radius,
-                lg.ball.rolling_resistance,
-                planners[t],
+                world.league.ball.rolling_resistance,
+                self._planner_specs[t],
                 params,
                 ctrl,
+                roles=self._roles.get(t),
             )
             for t in TEAMS
         }
         self.controller = self.teams["blue"].controller  # same robots: one controller
-        self.referee = Referee(world)
         self.stats = StatsKeeper(
             world.pitch, world.team_sizes, spec.size, spec.radius, world.ball_radius
         )
-        self.noise_xy = lg.match.vision_noise_mm / 1000.0
-        self.noise_th = math.radians(lg.match.vision_noise_deg)
+
+    def reset(self, seed: int | None = None) -> WorldState:
+        """Start afresh in place: kick-off, score 0-0, clock 0, new teams, statistics and
+        vision-noise generator (``seed``; None keeps the match's seed). The world and the
+        compiled kernels are kept, not rebuilt."""
+        if seed is not None:
+            if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+                raise ValueError(f"seed must be a whole number >= 0, got {seed!r}")
+            self.seed = seed
+        self.rng = np.random.default_rng(self.seed)
+        self.world.reset(seed=self.seed)
+        self._build_teams()
         self.wall_seconds = 0.0
         self.referee.start()
-        accel.warm_up()  # compiling is not play: keep it out of the clocks
+        return self.world.state()
+
+    def commands(self, actions: Mapping[tuple[str, int], Command]) -> Overrides:
+        """Validate ``{(team, index): WheelCommand | TargetCommand}`` once, for
+        :meth:`step` (to reuse over several frames); ``ValueError`` names a bad robot."""
+        w = self.world
+        return validate(actions, w.team_sizes, w.pitch, w.robot.radius + 0.01, w.robot.max_speed)
 
     @classmethod
     def from_config(
@@ -107,24 +139,45 @@ class Match:
             ball[:2] += noise[-1, :2] * self.noise_xy
         return robots, ball
 
-    def step(self) -> list:
-        """Play one control frame; returns the referee's events of this frame."""
+    def step(self, actions: Mapping[tuple[str, int], Command] | Overrides | None = None) -> list:
+        """Play one control frame; returns the referee's events of this frame.
+
+        ``actions``: ``{(team, index): WheelCommand | TargetCommand}`` (or what
+        :meth:`commands` made of it) for the robots an outside agent drives this frame;
+        their built-in team plays every other robot. Everything is checked before anything
+        is applied.
+        """
         world, ref = self.world, self.referee
         if ref.finished:
             return []
+        over = None
+        if actions is not None:
+            over = actions if isinstance(actions, Overrides) else self.commands(actions)
         t0 = time.perf_counter()
         before = world.state()
         robots, ball = self._observe(before)
         nb = world.team_sizes["blue"]
         split = {"blue": (robots[:nb], robots[nb:]), "yellow": (robots[nb:], robots[:nb])}
-        teams = [self.teams[t] for t in TEAMS]
+        # a team whose every robot is driven by wheel commands needs no planning at all
+        playing = [t for t in TEAMS if over is None or not over.drives_all(t, world.team_sizes[t])]
+        teams = [self.teams[t] for t in playing]
+        targets = {} if over is None else over.targets
         plans = [
-            team.prepare(*split[t], ball, ref.sides[t])
-            for t, team in zip(TEAMS, teams, strict=True)
+            team.prepare(*split[t], ball, ref.sides[t], targets.get(t))
+            for t, team in zip(playing, teams, strict=True)
         ]
         plan_teams(teams, plans)  # both teams' robots in as few planner calls as possible
-        wheels = drive(self.controller, plans, world.control_dt)
-        world.set_all_wheel_speeds(np.concatenate(wheels))
+        wheels = dict(zip(playing, drive(self.controller, plans, world.control_dt), strict=True))
+        setpoints = np.zeros((world.n_robots, 2))
+        for t, o in (("blue", 0), ("yellow", nb)):
+            if t in wheels:
+                setpoints[o : o + world.team_sizes[t]] = wheels[t]
+            else:
+                self.teams[t].last = None  # no plan: the agent drives all of it
+            if over is not None and t in over.wheels:
+                idx, vals = over.wheels[t]
+                setpoints[o + idx] = vals
+        world.set_all_wheel_speeds(setpoints)
         world.step(1)
         after = world.state()
         self.stats.update(before, after, ref.sides)

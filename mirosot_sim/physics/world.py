@@ -156,6 +156,12 @@ class World:
         self._cmd = np.zeros((n, 2))  # set-points, rad/s
         self.t, self.frame = 0.0, 0
         self.score = {t: 0 for t in TEAMS}
+        # the space as built, for reset(): a played space keeps its joints' accumulated
+        # impulses (warm starts), cached contacts and collision-tree layout, so placing the
+        # bodies back alone would not replay a run bit for bit
+        self._pristine = pickle.dumps(
+            (space, ball, robots, wheels, joints), protocol=pickle.HIGHEST_PROTOCOL
+        )
         self._bind_buffers()
 
     def _bind_buffers(self) -> None:
@@ -206,9 +212,16 @@ class World:
     def reset(self, seed: int | None = None) -> WorldState:
         """Kick-off formation (blue kicks off), ball on the centre spot, motors stopped, clock 0.
 
-        The physics has no randomness; ``seed`` seeds ``self.np_random`` for callers.
+        The physics has no randomness; ``seed`` seeds ``self.np_random`` for callers. The
+        space is re-seated from its state as built (same world object, same compiled
+        kernels), so whatever was played before, the same set-points replay bit for bit.
         """
         self.np_random = np.random.default_rng(seed)
+        parts = pickle.loads(self._pristine)
+        self.space, self._ball, self._robots, self._floors, self._joints = parts
+        self._wheel[...] = 0.0
+        self._cmd[...] = 0.0
+        self._bind_buffers()
         self.t, self.frame = 0.0, 0
         self.score = {t: 0 for t in TEAMS}
         f = self.league.formations

@@ -51,8 +51,17 @@ def time_to_ball(
 class RoleKeeper:
     """Assigns roles every frame; a role changes hands only for a clear gain."""
 
-    def __init__(self, n: int, striker_margin_s: float = 0.3, swap_margin_m: float = 0.15):
-        self.roles = layout(n)
+    def __init__(
+        self,
+        n: int,
+        striker_margin_s: float = 0.3,
+        swap_margin_m: float = 0.15,
+        fixed: list[Role] | None = None,
+    ):
+        if fixed is not None and len(fixed) != n:
+            raise ValueError(f"{len(fixed)} fixed roles for a team of {n}")
+        self.fixed = None if fixed is None else list(fixed)  # never reassigned (a drill)
+        self.roles = layout(n) if fixed is None else list(fixed)
         self.n = n
         self.striker_margin_s = striker_margin_s
         self.swap_margin_m = swap_margin_m
@@ -65,7 +74,7 @@ class RoleKeeper:
         (smaller = deeper). Field players other than the striker: the deepest defend.
         """
         n = self.n
-        if n <= 1:
+        if n <= 1 or self.fixed is not None:
             return list(self.roles)
         cost = [float(c) for c in cost_s]
         best = min(range(1, n), key=cost.__getitem__)

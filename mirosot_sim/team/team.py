@@ -79,6 +79,7 @@ class Team:
         planners: str | Sequence[str] = "bezier_like",
         planner_params: dict[str, dict] | None = None,
         controller_params: dict | None = None,
+        roles: Sequence[Role] | None = None,
     ):
         self.name, self.n = name, n
         self.planner_names = planner_names(planners, n, name)
@@ -95,7 +96,7 @@ class Team:
             max_accel=robot.max_accel,
         )
         self.controller = WheelSpeedController(**ctrl)
-        self.roles = RoleKeeper(n)
+        self.roles = RoleKeeper(n, fixed=None if roles is None else list(roles))
         self.tactics = Tactics(
             pitch, robot.radius, ball_radius, ball_rolling_resistance, robot.max_speed
         )
@@ -162,9 +163,20 @@ class Team:
             self._other_rows[total] = rows
         return rows
 
-    def prepare(self, own: np.ndarray, others: np.ndarray, ball: np.ndarray, side: int) -> TeamPlan:
+    def prepare(
+        self,
+        own: np.ndarray,
+        others: np.ndarray,
+        ball: np.ndarray,
+        side: int,
+        targets: tuple[np.ndarray, np.ndarray] | None = None,
+    ) -> TeamPlan:
         """Roles, targets and the planning requests (not yet planned) from the observed
-        (n, 6) own robots, (m, 6) other robots and the ball [x, y, vx, vy]."""
+        (n, 6) own robots, (m, 6) other robots and the ball [x, y, vx, vy].
+
+        ``targets``: robot indices (k,) and (k, 4) [x, y, θ, arrival speed] that replace
+        what the tactics chose for those robots (an agent's orders), planned as any other.
+        """
         n = self.n
         if n == 0:
             plan = TeamPlan(
@@ -180,6 +192,9 @@ class Team:
         roles = self.roles.assign(cost, depth)
         goals, arrive = self.tactics.targets(roles, rows, b, side)
         self._unjam(rows, others, goals, arrive)
+        if targets is not None:
+            idx, poses = targets
+            goals[idx], arrive[idx] = poses[:, :3], poses[:, 3]
         # [x, y, θ, forward speed]
         starts = np.array(
             [(x, y, th, vx * math.cos(th) + vy * math.sin(th)) for x, y, th, vx, vy, _ in rows]
