@@ -22,3 +22,8 @@ __all__ = [
     "WorldState",
     "load_league",
 ]
+
+# last: the env ids (gymnasium.make("MiroSot/...")) exist once mirosot_sim is imported
+from mirosot_sim.envs.registration import register_envs  # noqa: E402
+
+register_envs()
