@@ -16,6 +16,7 @@ CASES = [
             "mirosot_sim.team",
             "mirosot_sim.match",
             "mirosot_sim.cli",
+            "mirosot_sim.envs",
             "gymnasium",
             "pygame",
             "planners",
@@ -27,6 +28,7 @@ CASES = [
             "mirosot_sim.team",
             "mirosot_sim.match",
             "mirosot_sim.cli",
+            "mirosot_sim.envs",
             "gymnasium",
             "pygame",
             "planners",
@@ -34,9 +36,20 @@ CASES = [
     ),
     (
         "mirosot_sim.team",
-        ["mirosot_sim.referee", "mirosot_sim.match", "mirosot_sim.cli", "gymnasium", "pygame"],
+        [
+            "mirosot_sim.referee",
+            "mirosot_sim.match",
+            "mirosot_sim.cli",
+            "mirosot_sim.envs",
+            "gymnasium",
+            "pygame",
+        ],
     ),
-    ("mirosot_sim.match", ["mirosot_sim.cli", "gymnasium", "pygame"]),
+    ("mirosot_sim.match", ["mirosot_sim.cli", "mirosot_sim.envs", "gymnasium", "pygame"]),
+    # the envs: gymnasium, never the CLI; pettingzoo only for the parallel env, and the
+    # renderer (pygame) only when a render mode asks for it
+    ("mirosot_sim.envs", ["mirosot_sim.cli", "pettingzoo", "pygame", "stable_baselines3"]),
+    ("mirosot_sim.envs.parallel", ["mirosot_sim.cli", "pygame"]),
 ]
 
 
