@@ -15,6 +15,7 @@ CASES = [
             "mirosot_sim.referee",
             "mirosot_sim.team",
             "mirosot_sim.match",
+            "mirosot_sim.render",
             "mirosot_sim.cli",
             "mirosot_sim.envs",
             "gymnasium",
@@ -27,6 +28,7 @@ CASES = [
         [
             "mirosot_sim.team",
             "mirosot_sim.match",
+            "mirosot_sim.render",
             "mirosot_sim.cli",
             "mirosot_sim.envs",
             "gymnasium",
@@ -39,13 +41,47 @@ CASES = [
         [
             "mirosot_sim.referee",
             "mirosot_sim.match",
+            "mirosot_sim.render",
             "mirosot_sim.cli",
             "mirosot_sim.envs",
             "gymnasium",
             "pygame",
         ],
     ),
-    ("mirosot_sim.match", ["mirosot_sim.cli", "mirosot_sim.envs", "gymnasium", "pygame"]),
+    (
+        "mirosot_sim.match",
+        ["mirosot_sim.render", "mirosot_sim.cli", "mirosot_sim.envs", "gymnasium", "pygame"],
+    ),
+    # what a viewer draws: snapshots only
+    (
+        "mirosot_sim.frame",
+        [
+            "pymunk",
+            "pygame",
+            "mirosot_sim.physics",
+            "mirosot_sim.referee",
+            "mirosot_sim.team",
+            "mirosot_sim.match",
+            "mirosot_sim.cli",
+            "mirosot_sim.envs",
+            "gymnasium",
+        ],
+    ),
+    # rendering reads snapshots and never touches pymunk
+    (
+        "mirosot_sim.render",
+        [
+            "pymunk",
+            "mirosot_sim.physics",
+            "mirosot_sim.referee",
+            "mirosot_sim.team",
+            "mirosot_sim.match",
+            "mirosot_sim.cli",
+            "mirosot_sim.envs",
+            "gymnasium",
+            "planners",
+        ],
+    ),
     # the envs: gymnasium, never the CLI; pettingzoo only for the parallel env, and the
     # renderer (pygame) only when a render mode asks for it
     ("mirosot_sim.envs", ["mirosot_sim.cli", "pettingzoo", "pygame", "stable_baselines3"]),
