@@ -84,23 +84,21 @@ def time_vec(env_id: str, steps: int, workers: int = 2) -> tuple[float, float]:
     return total / wall, total * skip / hz / wall
 
 
-def time_render(frames: int, width: int = 640) -> float | None:
-    """rgb_array frames per second at ``width`` px, or None without the renderer."""
-    try:
-        env = gym.make("MiroSot/Match5v5-v0", render_mode="rgb_array", render_width=width)
-    except (ImportError, ValueError, TypeError) as exc:
-        print(f"rendering: not measured ({exc})")
-        return None
+def time_render(frames: int, width: int = 640) -> tuple[float, tuple[int, ...]]:
+    """(rgb_array frames per second at ``width`` px, the frame's shape): a 5-a-side match
+    stepped between frames, only the ``render()`` calls timed."""
+    env = gym.make("MiroSot/Match5v5-v0", render_mode="rgb_array", render_width=width)
+    env.action_space.seed(0)
     env.reset(seed=0)
-    env.step(env.action_space.sample())
-    env.render()
-    t0 = time.perf_counter()
+    img = env.render()  # the pitch is drawn once, on the first frame
+    spent = 0.0
     for _ in range(frames):
+        env.step(env.action_space.sample())
+        t0 = time.perf_counter()
         img = env.render()
-    wall = time.perf_counter() - t0
-    print(f"rendering: {img.shape[1]} x {img.shape[0]} px rgb_array frames")
+        spent += time.perf_counter() - t0
     env.close()
-    return frames / wall
+    return frames / spent, img.shape
 
 
 def main() -> None:
@@ -126,9 +124,11 @@ def main() -> None:
             f"{env_id:22} {'async x 2':12} {vsps:9.0f} {vrtf:10.1f}x {GOAL_RTF[env_id]:5.0f}x "
             f"{vrtf / ref_rtf:8.1f}x {'':>12} {'':>11}"
         )
-    fps = time_render(args.frames)
-    if fps is not None:
-        print(f"rendering: {fps:.0f} frames/s (goal 300)")
+    fps, shape = time_render(args.frames)
+    print(
+        f"rendering: Match5v5-v0 rgb_array {shape[1]} x {shape[0]} px: {fps:.0f} frames/s "
+        f"(goal 300: {fps / 300:.1f}x)"
+    )
 
 
 if __name__ == "__main__":

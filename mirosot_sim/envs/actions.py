@@ -17,7 +17,7 @@ import math
 import numpy as np
 from gymnasium import spaces
 
-from mirosot_sim.envs.frame import pose_to_world
+from mirosot_sim.envs.mirror import pose_to_world
 from mirosot_sim.match import Command, Match, TargetCommand, WheelCommand
 
 

@@ -24,8 +24,9 @@ class RewardWeights:
     driven robot came nearer the ball; ``energy``: per second at full wheel set-points
     (mean of (set-point / max)² over the driven robots); ``contacts``: per robot-robot
     contact begun by or against the agent's team; ``penalty_conceded``: per penalty kick
-    given against it; ``success``: per success of a drill (GoToBall); ``alignment``: per unit
-    change of the cosine between robot→ball and ball→goal (GoToBall).
+    given against it; ``success``: per success of a drill (GoToBall); ``hit_point``: per
+    metre the first driven robot came nearer the hitting point behind the ball;
+    ``alignment``: per unit change of its heading's alignment with ball→goal, near the ball.
     A positive weight rewards goals for, progress, approach, success and alignment and
     penalises goals against, energy, contacts and penalties (signs are built in).
     """
@@ -38,6 +39,7 @@ class RewardWeights:
     contacts: float = 0.0
     penalty_conceded: float = 0.0
     success: float = 0.0
+    hit_point: float = 0.0
     alignment: float = 0.0
 
 
@@ -62,6 +64,7 @@ class EnvConfig:
     episode_seconds: float | None = None  # None: to full time
     terminate_on_goal: bool = False
     reward: RewardWeights = field(default_factory=RewardWeights)
+    render_width: int = 640  # px of rgb_array frames and of the human window
     # drills
     wander: bool = False  # GoToBall: the other robots drive to random points
     hit_angle_deg: float = 30.0  # GoToBall: largest miss of the hitting angle
@@ -86,6 +89,8 @@ class EnvConfig:
                 raise bad(key, "True or False")
         if not _whole(self.frame_skip) or not 1 <= self.frame_skip <= 600:
             raise bad("frame_skip", "a whole number in [1, 600]")
+        if not _whole(self.render_width) or not 64 <= self.render_width <= 8192:
+            raise bad("render_width", "a whole number of pixels in [64, 8192]")
         for key in ("team_size", "opponents"):
             v = getattr(self, key)
             if v is not None and (not _whole(v) or v < 0):

@@ -62,11 +62,45 @@ class Camera:
         return robots, ball, wheels
 
 
+class View:
+    """Draws an env's match with :mod:`mirosot_sim.render` (imported only when a render mode
+    asks for it): ``rgb_array`` returns (H, W, 3) uint8 frames, ``human`` shows them in a
+    window held to ``fps``."""
+
+    def __init__(self, match: Match, mode: str, width: int, fps: float):
+        from mirosot_sim.render import Renderer
+
+        self.match, self.mode, self.fps = match, mode, fps
+        self.renderer = Renderer.for_league(match.world.league, width=width)
+        self.window = None
+
+    def frame(self):
+        from mirosot_sim.frame import Frame
+
+        return Frame.from_match(self.match)
+
+    def draw(self) -> np.ndarray:
+        return self.renderer.draw(self.frame())
+
+    def show(self) -> None:
+        from mirosot_sim.render import Window
+
+        if self.window is None:
+            self.window = Window(self.renderer, title="mirosot-sim")
+        self.window.show(self.frame())
+        self.window.tick(self.fps)
+
+    def close(self) -> None:
+        if self.window is not None:
+            self.window.close()
+            self.window = None
+
+
 class MiroSotEnv(gym.Env):
     """Base of the MiroSot envs; subclasses set the scene (:meth:`default_config`,
     :meth:`_place`, :meth:`_others`, :meth:`_done`)."""
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": [], "render_fps": 30}
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["human", "rgb_array"], "render_fps": 30}
 
     @classmethod
     def default_config(cls) -> dict[str, Any]:
@@ -118,7 +152,11 @@ class MiroSotEnv(gym.Env):
         self.rewards = RewardTracker(self.match, team, driven, cfg.reward)
         self.camera = Camera(lg)
         self.max_steps = self._steps(cfg, lg)
-        self.metadata = {**self.metadata, "render_fps": lg.physics.control_hz / cfg.frame_skip}
+        fps = lg.physics.control_hz / cfg.frame_skip  # one drawn frame per env step
+        self.metadata = {**self.metadata, "render_fps": fps}
+        self._view = (
+            None if render_mode is None else View(self.match, render_mode, cfg.render_width, fps)
+        )
         self._steps_done = 0
         self._needs_reset = True
 
@@ -156,6 +194,8 @@ class MiroSotEnv(gym.Env):
         self.rewards.reset()
         self._steps_done = 0
         self._needs_reset = False
+        if self.render_mode == "human":
+            self._view.show()
         return self._observe(), self._info([], {})
 
     def step(self, action):
@@ -184,7 +224,20 @@ class MiroSotEnv(gym.Env):
         self._needs_reset = terminated or truncated
         info = self._info(events, terms)
         info["is_success"] = success or self._scored(events)
+        if self.render_mode == "human":
+            self._view.show()
         return self._observe(), reward, terminated, truncated, info
+
+    def render(self):
+        """``rgb_array``: the match now as an (H, W, 3) uint8 array (``render_width`` px
+        wide); ``human``: the window is drawn by every reset and step, this returns None."""
+        if self._view is None:
+            gym.logger.warn("render() without a render_mode: pass render_mode= to make()")
+            return None
+        if self.render_mode == "rgb_array":
+            return self._view.draw()
+        self._view.show()
+        return None
 
     def _scored(self, events) -> bool:
         return False
@@ -199,4 +252,5 @@ class MiroSotEnv(gym.Env):
         }
 
     def close(self) -> None:
-        pass
+        if self._view is not None:
+            self._view.close()

@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from mirosot_sim.envs.core import MiroSotEnv
-from mirosot_sim.envs.frame import pose_to_world
+from mirosot_sim.envs.mirror import pose_to_world
 from mirosot_sim.match import TargetCommand, WheelCommand
 from mirosot_sim.team import Role
 
@@ -69,8 +69,8 @@ class GoToBallEnv(MiroSotEnv):
             "reward": {
                 "goal_for": 0.0,
                 "goal_against": 0.0,
-                "approach": 5.0,
-                "alignment": 1.0,
+                "hit_point": 5.0,
+                "alignment": 2.0,
                 "success": 10.0,
                 "energy": 0.1,
                 "contacts": 0.5,

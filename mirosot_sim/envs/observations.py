@@ -1,6 +1,6 @@
 """Observation types: ``vector`` (float32, normalised) and ``dict`` (the same numbers, split).
 
-Everything is in the agent's frame (:mod:`mirosot_sim.envs.frame`: its team attacks +x).
+Everything is in the agent's frame (:mod:`mirosot_sim.envs.mirror`: its team attacks +x).
 With L the half length, W the half width, V = 2 × the robots' top speed (4 m/s), Ω the
 fastest turn (2 × top speed / axle length) and ω_max the wheels' top speed, the vector is
 
@@ -27,7 +27,7 @@ import math
 import numpy as np
 from gymnasium import spaces
 
-from mirosot_sim.envs.frame import ball_to_agent, robots_to_agent
+from mirosot_sim.envs.mirror import ball_to_agent, robots_to_agent
 from mirosot_sim.physics import World
 from mirosot_sim.state import TEAMS
 

@@ -18,7 +18,7 @@ from pettingzoo import ParallelEnv
 
 from mirosot_sim.envs.actions import ACTIONS
 from mirosot_sim.envs.config import merge
-from mirosot_sim.envs.core import Camera, MiroSotEnv, league_config
+from mirosot_sim.envs.core import Camera, MiroSotEnv, View, league_config
 from mirosot_sim.envs.observations import Observer
 from mirosot_sim.envs.rewards import RewardTracker
 from mirosot_sim.match import Match
@@ -38,7 +38,11 @@ class MiroSotParallelEnv(ParallelEnv):
     ``planner`` the blue team's built-in planner and ``opponent`` the yellow team's.
     """
 
-    metadata: dict[str, Any] = {"name": "mirosot_parallel_v0", "render_modes": [], "render_fps": 30}
+    metadata: dict[str, Any] = {
+        "name": "mirosot_parallel_v0",
+        "render_modes": ["human", "rgb_array"],
+        "render_fps": 30,
+    }
 
     def __init__(
         self, agents: list[str] | None = None, render_mode: str | None = None, **overrides: Any
@@ -81,7 +85,11 @@ class MiroSotParallelEnv(ParallelEnv):
         self.camera = Camera(lg)
         steps = cfg.episode_seconds or lg.rules.half_seconds * lg.rules.halves
         self.max_steps = math.ceil(round(steps * lg.physics.control_hz, 6) / cfg.frame_skip)
-        self.metadata = {**self.metadata, "render_fps": lg.physics.control_hz / cfg.frame_skip}
+        fps = lg.physics.control_hz / cfg.frame_skip
+        self.metadata = {**self.metadata, "render_fps": fps}
+        self._view = (
+            None if render_mode is None else View(self.match, render_mode, cfg.render_width, fps)
+        )
         self.np_random = np.random.default_rng()
         self._steps_done = 0
 
@@ -111,6 +119,8 @@ class MiroSotParallelEnv(ParallelEnv):
             r.reset()
         self.agents = list(self.possible_agents)
         self._steps_done = 0
+        if self.render_mode == "human":
+            self._view.show()
         return self._observe(), {a: {} for a in self.agents}
 
     def step(self, actions: dict[str, Any]):
@@ -152,10 +162,22 @@ class MiroSotParallelEnv(ParallelEnv):
         truncated = dict.fromkeys(self.agents, cut)
         if end or cut:
             self.agents = []
+        if self.render_mode == "human":
+            self._view.show()
         return obs, rewards, terminated, truncated, infos
 
+    def render(self):
+        """As the single-agent envs': an (H, W, 3) uint8 array for ``rgb_array``."""
+        if self._view is None:
+            return None
+        if self.render_mode == "rgb_array":
+            return self._view.draw()
+        self._view.show()
+        return None
+
     def close(self) -> None:
-        pass
+        if self._view is not None:
+            self._view.close()
 
 
 # the match envs' weights, approach a little stronger: each agent is paid for its own run

@@ -11,11 +11,18 @@ returned one by one in ``info["reward_terms"]`` (the reward is their sum).
 | ``contacts`` | − weight × robot-robot contacts begun by or against the agent's team's robots |
 | ``penalty_conceded`` | − weight × penalty kicks given against the agent's team |
 | ``success`` | + weight when a drill is done (GoToBall: at the ball with the hitting angle) |
-| ``alignment`` | + weight × change of cos(robot→ball, ball→goal), first driven robot |
+| ``hit_point`` | + weight × metres the first driven robot came nearer the hitting point |
+| ``alignment`` | + weight × change of the first driven robot's heading alignment, near the ball |
+
+The hitting point lies behind the ball, on the line from the attacked goal's centre through
+the ball, ``reach`` from the ball's centre (half a robot + the ball's radius + 1.5 cm): a
+robot there, facing the goal, is in position to strike. The heading alignment is
+|cos(θ − direction ball→goal)| (either face: the robot drives both ways) times closeness,
+max(0, 1 − distance to the hitting point / 0.3 m), so that it counts only near the ball.
 
 Distances are measured on the true state (not the noisy one the agent sees). A step in
 which the referee restarted play (a kick-off, free ball, goal kick, penalty or separation)
-pays no progress, approach or alignment: teleports are not earned.
+pays no progress, approach, hit point or alignment: teleports are not earned.
 """
 
 from __future__ import annotations
@@ -37,8 +44,10 @@ TERMS = (
     "contacts",
     "penalty_conceded",
     "success",
+    "hit_point",
     "alignment",
 )
+NEAR = 0.3  # m from the hitting point within which the heading's alignment counts
 RESTARTS = frozenset(("kickoff", "free_ball", "goal_kick", "penalty_kick", "separation"))
 
 
@@ -51,6 +60,7 @@ class RewardTracker:
         self.w = weights
         self.wmax2 = match.world.robot.max_wheel_speed**2
         self.dt = match.world.control_dt
+        self.reach = match.world.robot.size / 2 + match.world.ball_radius + 0.015
         self.reset()
 
     def reset(self) -> None:
@@ -65,18 +75,20 @@ class RewardTracker:
         self._energy = 0.0
         self.success = False
 
-    def _potentials(self) -> tuple[float, float, float]:
-        """(ball to attacked goal, nearest driven robot to ball, alignment cosine)."""
+    def _potentials(self) -> tuple[float, float, float, float]:
+        """(ball to attacked goal, nearest driven robot to ball, first driven robot to the
+        hitting point, its heading alignment), m and unitless."""
         s = self.match.world.state()
         gx = -self.match.referee.sides[self.team] * self.match.world.pitch.half_length
         bx, by = float(s.ball[0]), float(s.ball[1])
         r = s.robots[self.team][self.driven]
         d = np.hypot(r[:, 0] - bx, r[:, 1] - by)
-        ux, uy = bx - float(r[0, 0]), by - float(r[0, 1])
-        vx, vy = gx - bx, -by
-        norm = math.hypot(ux, uy) * math.hypot(vx, vy)
-        align = (ux * vx + uy * vy) / norm if norm > 1e-12 else 0.0
-        return math.hypot(gx - bx, by), float(d.min()), align
+        to_goal = math.hypot(gx - bx, by)
+        ux, uy = ((gx - bx) / to_goal, -by / to_goal) if to_goal > 1e-9 else (1.0, 0.0)
+        x, y, th = float(r[0, 0]), float(r[0, 1]), float(r[0, 2])
+        hit = math.hypot(bx - self.reach * ux - x, by - self.reach * uy - y)
+        align = abs(math.cos(th) * ux + math.sin(th) * uy) * max(0.0, 1.0 - hit / NEAR)
+        return to_goal, float(d.min()), hit, align
 
     def frame(self, events) -> None:
         """Count one played frame: its referee events and the driven robots' set-points."""
@@ -98,11 +110,12 @@ class RewardTracker:
         w = self.w
         pot = self._potentials()
         if self._restarted:
-            progress = approach = align = 0.0
+            progress = approach = hit = align = 0.0
         else:
             progress = self._pot[0] - pot[0]
             approach = self._pot[1] - pot[1]
-            align = pot[2] - self._pot[2]
+            hit = self._pot[2] - pot[2]
+            align = pot[3] - self._pot[3]
         self._pot = pot
         collisions = self.match.stats.teams[self.team].collisions
         contacts, self._collisions = collisions - self._collisions, collisions
@@ -115,6 +128,7 @@ class RewardTracker:
             "contacts": -w.contacts * contacts,
             "penalty_conceded": -w.penalty_conceded * self._penalties,
             "success": w.success * float(self.success),
+            "hit_point": w.hit_point * hit,
             "alignment": w.alignment * align,
         }
         self._clear()

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import mirosot_sim  # noqa: F401
-from mirosot_sim.envs.frame import pose_to_world
+from mirosot_sim.envs.mirror import pose_to_world
 
 QUIET = {"vision_noise_mm": 0.0, "vision_noise_deg": 0.0}
 
@@ -183,7 +183,7 @@ def test_energy_and_approach_terms():
     terms = info["reward_terms"]
     seconds = 4 / 60
     assert math.isclose(terms["energy"], -0.1 * seconds, rel_tol=1e-9)  # full set-points
-    assert terms["approach"] > 0 and terms["alignment"] >= 0  # drove straight at it
+    assert terms["hit_point"] > 0 and terms["approach"] == 0  # GoToBall pays the hit point
     assert math.isclose(reward, sum(terms.values()))
 
 

@@ -7,7 +7,7 @@ import pytest
 from pettingzoo.test import parallel_api_test
 
 from mirosot_sim.envs import parallel_env
-from mirosot_sim.envs.frame import pose_to_world
+from mirosot_sim.envs.mirror import pose_to_world
 
 
 def test_every_robot_an_agent_passes_the_parallel_api_test():
