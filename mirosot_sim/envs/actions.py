@@ -18,7 +18,7 @@ import numpy as np
 from gymnasium import spaces
 
 from mirosot_sim.envs.mirror import pose_to_world
-from mirosot_sim.match import Command, Match, TargetCommand, WheelCommand
+from mirosot_sim.match import Command, Match, Overrides, TargetCommand, WheelCommand
 
 
 class ActionType:
@@ -32,6 +32,9 @@ class ActionType:
         self.robots = list(robots)
         self.shape = (self.width * len(self.robots),)
         self.space = spaces.Box(-1.0, 1.0, shape=self.shape, dtype=np.float32)
+        teams = {t for t, _ in self.robots}
+        self._team = teams.pop() if len(teams) == 1 else None  # one team: the fast path
+        self._idx = np.array([i for _, i in self.robots], dtype=int)
 
     def check(self, action) -> np.ndarray:
         """The action as (k, width) floats in [-1, 1]; raises on a wrong shape or NaN."""
@@ -62,6 +65,10 @@ class ActionType:
         """The match commands ``{(team, index): command}`` for an action (checked first)."""
         raise NotImplementedError
 
+    def overrides(self, action, sides: dict[str, int]) -> Overrides:
+        """The validated commands, ready for :meth:`Match.step` (reused over the frames)."""
+        return self.match.commands(self.commands(action, sides))
+
 
 class WheelsAction(ActionType):
     width = 2
@@ -70,6 +77,13 @@ class WheelsAction(ActionType):
     def commands(self, action, sides: dict[str, int]) -> dict[tuple[str, int], Command]:
         rows = (self.check(action) * self.match.world.robot.max_wheel_speed).tolist()
         return {r: WheelCommand(lr[0], lr[1]) for r, lr in zip(self.robots, rows, strict=True)}
+
+    def overrides(self, action, sides: dict[str, int]) -> Overrides:
+        """As :meth:`commands`, already validated (a fast path: the rows are checked here)."""
+        if self._team is None:
+            return self.match.commands(self.commands(action, sides))
+        rows = self.check(action) * self.match.world.robot.max_wheel_speed
+        return Overrides.of_wheels(self._team, self._idx, rows)
 
 
 class TargetAction(ActionType):

@@ -201,9 +201,10 @@ class MiroSotEnv(gym.Env):
     def step(self, action):
         if self._needs_reset:
             raise RuntimeError("step() before reset(), or after the episode ended: call reset()")
-        cmds = self.actions.commands(action, self.sides)
-        cmds.update(self._others())
-        over = self.match.commands(cmds)  # checked once, applied every frame of the step
+        over = self.actions.overrides(action, self.sides)  # checked once, for every frame
+        others = self._others()
+        if others:
+            over = over.merged(self.match.commands(others))
         match, rewards = self.match, self.rewards
         events: list = []
         goal = success = False

@@ -53,6 +53,36 @@ class Overrides:
     wheels: dict[str, tuple[np.ndarray, np.ndarray]]  # (k,), (k, 2) [left, right] rad/s
     targets: dict[str, tuple[np.ndarray, np.ndarray]]  # (k,), (k, 4) [x, y, θ, speed]
 
+    @classmethod
+    def of_wheels(cls, team: str, indices: np.ndarray, speeds: np.ndarray) -> Overrides:
+        """Wheel set-points (k, 2) [left, right] rad/s for robots ``indices`` of ``team``
+        that the caller has already checked (finite; the world clips them to its maximum)."""
+        return cls(
+            wheels={team: (np.asarray(indices, dtype=int), np.asarray(speeds, float))}, targets={}
+        )
+
+    def merged(self, other: Overrides) -> Overrides:
+        """Both sets of commands; a robot commanded by both is refused (``ValueError``)."""
+        out: list[dict[str, tuple[np.ndarray, np.ndarray]]] = []
+        for mine, theirs in ((self.wheels, other.wheels), (self.targets, other.targets)):
+            d = dict(mine)
+            for team, (idx, vals) in theirs.items():
+                if team in d:
+                    d[team] = (
+                        np.concatenate([d[team][0], idx]),
+                        np.concatenate([d[team][1], vals]),
+                    )
+                else:
+                    d[team] = (idx, vals)
+            out.append(d)
+        for team in TEAMS:
+            idx = [got[team][0] for got in out if team in got]
+            every = np.concatenate(idx) if idx else np.zeros(0, dtype=int)
+            if len(np.unique(every)) != len(every):
+                twice = sorted({int(i) for i in every if (every == i).sum() > 1})
+                raise ValueError(f"robots {team} {twice} are given two commands at once")
+        return Overrides(wheels=out[0], targets=out[1])
+
     def drives_all(self, team: str, n: int) -> bool:
         """True when every robot of the team (of ``n``) has a wheel command: nothing of the
         built-in team's is needed then, and its planning can be skipped."""
