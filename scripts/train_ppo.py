@@ -61,10 +61,14 @@ def main() -> None:
     from stable_baselines3 import PPO
     from stable_baselines3.common.callbacks import BaseCallback
     from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import VecNormalize
 
     torch.set_num_threads(1)  # one core: the machine is shared
     # render_mode None: SB3 would ask for rgb_array frames, which training never draws
     venv = make_vec_env(ENV_ID, n_envs=args.envs, seed=args.seed, env_kwargs={"render_mode": None})
+    # running mean / std of the observations: the ego-centric distances that matter at the
+    # ball are a few hundredths of the pitch diagonal, too small for a raw MLP input
+    venv = VecNormalize(venv, norm_obs=True, norm_reward=True, gamma=0.99)
     model = PPO(
         "MlpPolicy",
         venv,
@@ -72,7 +76,7 @@ def main() -> None:
         batch_size=256,
         n_epochs=5,
         learning_rate=3e-4,
-        gamma=0.98,
+        gamma=0.99,
         gae_lambda=0.95,
         ent_coef=0.0,
         policy_kwargs={"net_arch": [128, 128]},
@@ -82,7 +86,7 @@ def main() -> None:
     )
 
     def act(obs):
-        return model.predict(obs, deterministic=True)[0]
+        return model.predict(venv.normalize_obs(obs), deterministic=True)[0]
 
     rng = np.random.default_rng(args.seed)
     space = venv.action_space

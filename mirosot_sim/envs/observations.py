@@ -96,11 +96,44 @@ class Observer:
                 o += size
             self.space = spaces.Dict(boxes)
 
+        # the absolute vector's fast path: where each robot's numbers go in the vector
+        at = np.array(
+            [BALL + DRIVEN * j if j < self.k else BALL + DRIVEN * self.k + OTHER * (j - self.k)
+             for j in range(n)], dtype=int
+        ).reshape(n, 1)  # fmt: skip
+        self._at5 = at + [0, 1, 4, 5, 6]  # x, y, vx, vy, ω
+        self._at_cos, self._at_sin = at[:, 0] + 2, at[:, 0] + 3
+        self._at_wheels = at[: self.k] + [7, 8]
+        scale5 = np.array([1 / self.L, 1 / self.W, 1 / self.V, 1 / self.V, 1 / self.Omega])
+        # the 180° turn negates x, y, vx, vy and cos θ, sin θ; ω is kept
+        self._scale5 = {-1: scale5, 1: scale5 * [-1, -1, -1, -1, 1]}
+        ball_scale = np.array([1 / self.L, 1 / self.W, 1 / self.V, 1 / self.V])
+        self._ball_scale = {-1: ball_scale, 1: -ball_scale}
+
     def vector(
         self, robots: np.ndarray, ball: np.ndarray, wheels: np.ndarray, side: int
     ) -> np.ndarray:
         """The float32 vector from (N, 6) blue-first robot rows, the ball [x, y, vx, vy] and
         (N, 2) wheel speeds [left, right] (world frame), for a team defending ``side``."""
+        if self.ego:
+            return self.vector_reference(robots, ball, wheels, side)
+        side = 1 if side > 0 else -1
+        r = robots[self.order]
+        out = np.empty(self.size)
+        out[:BALL] = ball * self._ball_scale[side]
+        out[self._at5] = r[:, [0, 1, 3, 4, 5]] * self._scale5[side]
+        sign = -float(side)
+        out[self._at_cos] = np.cos(r[:, 2]) * sign
+        out[self._at_sin] = np.sin(r[:, 2]) * sign
+        out[self._at_wheels] = wheels[self.driven_rows] * (1.0 / self.wmax)
+        np.clip(out, self.low, self.high, out=out)
+        return out.astype(np.float32)
+
+    def vector_reference(
+        self, robots: np.ndarray, ball: np.ndarray, wheels: np.ndarray, side: int
+    ) -> np.ndarray:
+        """:meth:`vector` written out plainly (the ego-centric vector, and the reference the
+        absolute vector's fast path is tested against)."""
         r = robots_to_agent(robots[self.order], side)
         b = ball_to_agent(ball, side)
         k = self.k

@@ -61,6 +61,8 @@ class RewardTracker:
         self.wmax2 = match.world.robot.max_wheel_speed**2
         self.dt = match.world.control_dt
         self.reach = match.world.robot.size / 2 + match.world.ball_radius + 0.015
+        # mean of (set-point / max)² over the driven robots' wheels, times a frame's seconds
+        self._energy_scale = self.dt / (self.wmax2 * 2 * len(self.driven))
         self.reset()
 
     def reset(self) -> None:
@@ -102,8 +104,8 @@ class RewardTracker:
                 self._penalties += 1
             if e.kind in RESTARTS or e.kind == "half_time":
                 self._restarted = True
-        cmd = self.match.world.state().commands[self.team][self.driven]
-        self._energy += float(np.mean(cmd * cmd)) / self.wmax2 * self.dt
+        cmd = self.match.world.state().commands[self.team][self.driven].ravel()
+        self._energy += float(cmd @ cmd) * self._energy_scale
 
     def finish(self) -> tuple[float, dict[str, float]]:
         """The step's reward and its weighted terms; starts the next step."""

@@ -166,8 +166,12 @@ class Match:
             team.prepare(*split[t], ball, ref.sides[t], targets.get(t))
             for t, team in zip(playing, teams, strict=True)
         ]
-        plan_teams(teams, plans)  # both teams' robots in as few planner calls as possible
-        wheels = dict(zip(playing, drive(self.controller, plans, world.control_dt), strict=True))
+        wheels = {}
+        if plans:
+            plan_teams(teams, plans)  # both teams' robots in as few planner calls as possible
+            wheels = dict(
+                zip(playing, drive(self.controller, plans, world.control_dt), strict=True)
+            )
         setpoints = np.zeros((world.n_robots, 2))
         for t, o in (("blue", 0), ("yellow", nb)):
             if t in wheels:

@@ -233,3 +233,17 @@ def test_go_to_ball_success_is_reachable_and_paid():
             wins += 1
             assert term and info["reward_terms"]["success"] == 10.0
     assert wins >= 2
+
+
+@pytest.mark.parametrize("team", ["blue", "yellow"])
+def test_the_fast_absolute_vector_is_the_plain_one(team):
+    env = gym.make("MiroSot/Match5v5-v0", team=team, controlled=(3, 1)).unwrapped
+    env.reset(seed=4)
+    obs = env.observer
+    for _ in range(40):
+        env.step(env.action_space.sample())
+        robots, ball, wheels = env.camera.look(env.match, env.np_random)
+        for side in (-1, 1):
+            fast = obs.vector(robots, ball, wheels, side)
+            plain = obs.vector_reference(robots, ball, wheels, side)
+            assert np.allclose(fast, plain, atol=1e-6)
