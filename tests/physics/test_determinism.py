@@ -55,3 +55,15 @@ def test_a_run_that_copies_is_itself_reproducible():
         return out + run(w, 10, 300)
 
     assert all(np.array_equal(x, y) for x, y in zip(scripted(), scripted(), strict=True))
+
+
+def test_reset_replays_bit_for_bit_whatever_was_played_before():
+    world = World.from_config("small")
+    fresh = run(world, 3, 600)  # from construction (which resets)
+    world.place_ball(0.2, 0.1, 3.0, 2.0)
+    run(world, 4, 900)  # contacts, warm-started joints, a grown collision tree
+    space = world.space
+    world.reset(seed=0)
+    assert world.space is not space  # re-seated from the space as built
+    again = run(world, 3, 600)
+    assert all(np.array_equal(x, y) for x, y in zip(fresh, again, strict=True))
