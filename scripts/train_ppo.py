@@ -51,12 +51,12 @@ def main() -> None:
     ap.add_argument("--eval-every", type=int, default=25_000)
     ap.add_argument("--eval-episodes", type=int, default=50)
     ap.add_argument("--out", default="docs/ppo_gotoball.png")
+    ap.add_argument("--plot-only", metavar="JSON", help="redraw the plot of a finished run")
     args = ap.parse_args()
+    if args.plot_only:
+        plot(json.loads(Path(args.plot_only).read_text()), Path(args.out))
+        return
 
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     import torch
     from stable_baselines3 import PPO
     from stable_baselines3.common.callbacks import BaseCallback
@@ -124,34 +124,44 @@ def main() -> None:
     )
 
     out = Path(args.out)
+    data = {
+        "steps": [c[0] for c in curve],
+        "wall_s": [c[1] for c in curve],
+        "success": [c[2] for c in curve],
+        "mean_return": [c[3] for c in curve],
+        "random_success": random_rate,
+        "episodes": args.eval_episodes,
+    }
     out.parent.mkdir(parents=True, exist_ok=True)
-    steps = [c[0] for c in curve]
+    out.with_suffix(".json").write_text(json.dumps(data, indent=1))
+    plot(data, out)
+    print(f"wrote {out} and {out.with_suffix('.json')}")
+
+
+def plot(data: dict, out: Path) -> None:
+    """The learning curve: success rate and mean return against training steps."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    steps = [s / 1000 for s in data["steps"]]
     fig, ax = plt.subplots(figsize=(6, 3.4), dpi=100)
-    ax.plot(steps, [100 * c[2] for c in curve], "o-", color="tab:blue", label="PPO success")
-    ax.axhline(100 * random_rate, color="tab:gray", ls="--", label="random policy")
-    ax.set_xlabel("training env steps")
+    ax.plot(steps, [100 * v for v in data["success"]], "o-", color="tab:blue", label="PPO success")
+    ax.axhline(100 * data["random_success"], color="tab:gray", ls="--", label="random policy")
+    ax.set_xlabel("training env steps (thousands)")
     ax.set_ylabel("success rate (%)", color="tab:blue")
     ax.set_ylim(0, 100)
     ax2 = ax.twinx()
-    ax2.plot(steps, [c[3] for c in curve], "s-", color="tab:orange", ms=3, label="mean return")
+    ax2.plot(steps, data["mean_return"], "s-", color="tab:orange", ms=3, label="mean return")
     ax2.set_ylabel("mean return", color="tab:orange")
-    ax.set_title(f"PPO on {ENV_ID} ({args.eval_episodes} fixed-seed episodes per point)")
-    fig.legend(loc="lower right", fontsize=8)
+    episodes = data.get("episodes", 50)
+    ax.set_title(f"PPO on {ENV_ID}, {episodes} fixed-seed episodes a point", fontsize=10)
+    lines = ax.get_legend_handles_labels()[0] + ax2.get_legend_handles_labels()[0]
+    ax.legend(lines, [h.get_label() for h in lines], loc="upper left", fontsize=8)
     fig.tight_layout()
     fig.savefig(out)
-    out.with_suffix(".json").write_text(
-        json.dumps(
-            {
-                "steps": steps,
-                "wall_s": [c[1] for c in curve],
-                "success": [c[2] for c in curve],
-                "mean_return": [c[3] for c in curve],
-                "random_success": random_rate,
-            },
-            indent=1,
-        )  # fmt: skip
-    )
-    print(f"wrote {out} and {out.with_suffix('.json')}")
+    plt.close(fig)
 
 
 if __name__ == "__main__":
