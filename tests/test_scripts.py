@@ -50,7 +50,10 @@ def test_benchmarks_run(tmp_path):
         str(SCRIPTS / "bench_render.py"), "--seconds", "1", "--frames", "20", "--widths", "200"
     )
     assert "draw()" in out and "bare pitch" in out
-    out = run(str(SCRIPTS / "bench_env.py"), "--steps", "20", "--vec-steps", "10", "--frames", "5")
+    out = run(
+        str(SCRIPTS / "bench_env.py"), "--steps", "20", "--vec-steps", "10", "--repeat", "1",
+        "--frames", "5",
+    )  # fmt: skip
     assert "Match3v3-v0" in out and "async x 2" in out and "x rSoccer" in out
     assert "rendering:" in out and "frames/s" in out
     out = run(str(SCRIPTS / "bench_planners.py"), "--repeats", "3")
