@@ -96,19 +96,34 @@ class Observer:
                 o += size
             self.space = spaces.Dict(boxes)
 
-        # the absolute vector's fast path: where each robot's numbers go in the vector
+        # the absolute vector's fast path: every linear entry at once, as a matrix applied
+        # to [ball (4), robot rows (6 N, blue first), wheels (2 N)]; cos θ and sin θ apart
+        N = len(self.order)
         at = np.array(
             [BALL + DRIVEN * j if j < self.k else BALL + DRIVEN * self.k + OTHER * (j - self.k)
              for j in range(n)], dtype=int
-        ).reshape(n, 1)  # fmt: skip
-        self._at5 = at + [0, 1, 4, 5, 6]  # x, y, vx, vy, ω
-        self._at_cos, self._at_sin = at[:, 0] + 2, at[:, 0] + 3
-        self._at_wheels = at[: self.k] + [7, 8]
-        scale5 = np.array([1 / self.L, 1 / self.W, 1 / self.V, 1 / self.V, 1 / self.Omega])
-        # the 180° turn negates x, y, vx, vy and cos θ, sin θ; ω is kept
-        self._scale5 = {-1: scale5, 1: scale5 * [-1, -1, -1, -1, 1]}
-        ball_scale = np.array([1 / self.L, 1 / self.W, 1 / self.V, 1 / self.V])
-        self._ball_scale = {-1: ball_scale, 1: -ball_scale}
+        )  # fmt: skip
+        self._at_cos, self._at_sin = at + 2, at + 3
+        self._theta_cols = 4 + 6 * self.order + 2
+        self._linear = {}
+        for side in (-1, 1):
+            turn = 1.0 if side < 0 else -1.0  # the 180° turn negates x, y, vx, vy; ω is kept
+            m = np.zeros((self.size, 4 + 8 * N))
+            for c, scale in enumerate((1 / self.L, 1 / self.W, 1 / self.V, 1 / self.V)):
+                m[c, c] = turn * scale
+            for j, row in enumerate(self.order):
+                for dst, src, scale in (
+                    (0, 0, turn / self.L),
+                    (1, 1, turn / self.W),
+                    (4, 3, turn / self.V),
+                    (5, 4, turn / self.V),
+                    (6, 5, 1 / self.Omega),
+                ):
+                    m[at[j] + dst, 4 + 6 * row + src] = scale
+                if j < self.k:
+                    for w in (0, 1):
+                        m[at[j] + 7 + w, 4 + 6 * N + 2 * row + w] = 1 / self.wmax
+            self._linear[side] = m
 
     def vector(
         self, robots: np.ndarray, ball: np.ndarray, wheels: np.ndarray, side: int
@@ -118,14 +133,12 @@ class Observer:
         if self.ego:
             return self.vector_reference(robots, ball, wheels, side)
         side = 1 if side > 0 else -1
-        r = robots[self.order]
-        out = np.empty(self.size)
-        out[:BALL] = ball * self._ball_scale[side]
-        out[self._at5] = r[:, [0, 1, 3, 4, 5]] * self._scale5[side]
+        flat = np.concatenate((ball, robots.ravel(), wheels.ravel()))
+        out = self._linear[side] @ flat
+        theta = flat[self._theta_cols]
         sign = -float(side)
-        out[self._at_cos] = np.cos(r[:, 2]) * sign
-        out[self._at_sin] = np.sin(r[:, 2]) * sign
-        out[self._at_wheels] = wheels[self.driven_rows] * (1.0 / self.wmax)
+        out[self._at_cos] = np.cos(theta) * sign
+        out[self._at_sin] = np.sin(theta) * sign
         np.clip(out, self.low, self.high, out=out)
         return out.astype(np.float32)
 
