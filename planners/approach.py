@@ -202,7 +202,7 @@ def prepare(
         gx, gy = clamp_point(float(goals[b, 0]), float(goals[b, 1]), limits)
         gth = float(goals[b, 2])
         kept[b, :2] = gx, gy
-        struck = cfg.strike_radius if run_in[b] > 0 else 0.0
+        struck = cfg.strike_radius
         ex, ey, lengths[b], direct[b] = run_in_end(
             x0,
             y0,

@@ -32,8 +32,9 @@ class ClearanceConfig:
     margin a robot centre keeps from the walls); field_half_length = 0: unbounded.
     Faces (:mod:`planners.approach`): allow_reverse lets a robot drive on its back face;
     face_hysteresis (rad) and face_speed_cost (rad per m/s) weigh a change of face.
-    Strikes: an obstacle centred within strike_radius of a goal with a run-in is what the
-    robot strikes (the ball); run_in_points samples the run-in.
+    Strikes: an obstacle centred within strike_radius of a goal is what the robot goes to
+    (the ball: no robot can stand that close to a goal pose); run_in_points samples the
+    run-in.
     """
 
     robot_radius: float = 0.053

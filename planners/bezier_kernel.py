@@ -307,7 +307,7 @@ def plan(
         gx, gy = _clamp(goals[b, 0], goals[b, 1], xl, yl, cut)
         gth = goals[b, 2]
         rin = run_in[b]
-        struck_r = fp[F_STRIKE] if rin > 0.0 else 0.0
+        struck_r = fp[F_STRIKE]
         ex, ey, length, direct = _run_in_end(
             x0, y0, th, v, gx, gy, gth, rin, xl, yl, cut, ob, R, struck_r
         )
@@ -357,7 +357,7 @@ def plan(
         for j in range(k):  # clearance.required
             d0 = math.hypot(ob[j, 0] - x0, ob[j, 1] - y0)
             need[j] = max(d0 - NEAR_SLACK, 0.0) if d0 < R else R
-            struck[j] = rin > 0.0 and math.hypot(ob[j, 0] - gx, ob[j, 1] - gy) < fp[F_STRIKE]
+            struck[j] = math.hypot(ob[j, 0] - gx, ob[j, 1] - gy) < struck_r
         free_start = abs(v) < fp[F_FREE_START]
 
         # --- obstacles near the way

@@ -208,7 +208,7 @@ def plan_one(cfg: BezierConfig, lam: float, start, goal, run_in: float, hint: in
     gx, gy = clamp_point(float(goal[0]), float(goal[1]), limits)
     gth = float(goal[2])
     G = np.array([gx, gy])
-    struck_r = cfg.strike_radius if run_in > 0.0 else 0.0
+    struck_r = cfg.strike_radius
     ex, ey, length, direct = run_in_end(
         x0, y0, th, v, gx, gy, gth, run_in, limits, obs, R, struck_r
     )
@@ -253,7 +253,7 @@ def plan_one(cfg: BezierConfig, lam: float, start, goal, run_in: float, hint: in
             for f in ((2.0, 1.0) if cfg.straight_end else (1.0,))
         ]
         tail = [*behind, E]
-    need, struck = rules.required(P0, G, obs, R, run_in > 0.0, cfg.strike_radius)
+    need, struck = rules.required(P0, G, obs, R, cfg.strike_radius)
     free_start = abs(v) < cfg.free_start_speed  # it can still turn on the spot
 
     # --- obstacles near the way become control points, in the order the way passes them

@@ -5,9 +5,9 @@ A path (a polyline of samples) must keep ``clearance`` R = robot radius + obstac
 
 - an obstacle the robot already touches (closer than R to the start) may not come closer
   than it is now, less ``NEAR_SLACK``: the path must lead away from it, not through it;
-- on a strike (a goal with a run-in), the obstacle the robot strikes (centred within
-  ``strike_radius`` of the goal: the ball) is not checked where the path is within R of
-  the goal: touching it there is the point;
+- an obstacle centred within ``strike_radius`` of the goal is what the robot goes to
+  (the ball it strikes or plays: no robot can stand that close to a goal pose) and is not
+  checked where the path is within R of the goal: touching it there is the point;
 - samples are checked with the polyline allowance h²/4 (h the longest segment): if every
   sample is at least sqrt(r² + h²/4) from an obstacle, every point of the polyline is at
   least r from it.
@@ -43,15 +43,14 @@ def required(
     goal: np.ndarray,
     obstacles: np.ndarray,
     clearance: float,
-    strike: bool,
     strike_radius: float,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Per obstacle: the distance a path must keep (k,) and whether it is struck (k,)."""
+    """Per obstacle: the distance a path must keep (k,) and whether it is the one the
+    robot goes to (k,)."""
     d0 = np.hypot(obstacles[:, 0] - start[0], obstacles[:, 1] - start[1])
     need = np.where(d0 < clearance, np.maximum(d0 - NEAR_SLACK, 0.0), clearance)
     dg = np.hypot(obstacles[:, 0] - goal[0], obstacles[:, 1] - goal[1])
-    struck = (dg < strike_radius) if strike else np.zeros(len(obstacles), dtype=bool)
-    return need, struck
+    return need, dg < strike_radius
 
 
 def checked(points: np.ndarray, goal: np.ndarray, struck: np.ndarray, clearance: float):

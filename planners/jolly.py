@@ -72,9 +72,7 @@ class JollyCubicPlanner(Planner):
             length = np.hypot(*np.diff(pts, axis=1).transpose(2, 0, 1)).sum(1)
             obs = req.obstacles[b]
             if obs.shape[0]:
-                need, struck = rules.required(
-                    p0, goals[b], obs, cfg.clearance, req.run_in[b] > 0, cfg.strike_radius
-                )
+                need, struck = rules.required(p0, goals[b], obs, cfg.clearance, cfg.strike_radius)
                 d_obs = np.hypot(*(pts[:, :, None, :] - obs[None, None]).transpose(3, 0, 1, 2))
                 mask = rules.checked(pts.reshape(-1, 2), goals[b], struck, cfg.clearance)
                 slack = np.where(mask.reshape(d_obs.shape), d_obs - need, np.inf).min((1, 2))

@@ -85,7 +85,7 @@ def finish(
             kap[-n_run:] = 0.0
         s = cumulative_length(pts)
         need, struck = rules.required(
-            req.starts[b, :2], goal, req.obstacles[b], R, req.run_in[b] > 0, cfg.strike_radius
+            req.starts[b, :2], goal, req.obstacles[b], R, cfg.strike_radius
         )
         report = rules.report(pts, s, req.obstacles[b], need, struck, goal, R, cfg.margin)
         run_at = float(s[-n_run - 1]) if n_run else math.inf

@@ -17,6 +17,7 @@ CASES = [
             "mirosot_sim.match",
             "mirosot_sim.render",
             "mirosot_sim.cli",
+            "mirosot_sim.envs",
             "gymnasium",
             "pygame",
             "planners",
@@ -29,6 +30,7 @@ CASES = [
             "mirosot_sim.match",
             "mirosot_sim.render",
             "mirosot_sim.cli",
+            "mirosot_sim.envs",
             "gymnasium",
             "pygame",
             "planners",
@@ -41,11 +43,15 @@ CASES = [
             "mirosot_sim.match",
             "mirosot_sim.render",
             "mirosot_sim.cli",
+            "mirosot_sim.envs",
             "gymnasium",
             "pygame",
         ],
     ),
-    ("mirosot_sim.match", ["mirosot_sim.render", "mirosot_sim.cli", "gymnasium", "pygame"]),
+    (
+        "mirosot_sim.match",
+        ["mirosot_sim.render", "mirosot_sim.cli", "mirosot_sim.envs", "gymnasium", "pygame"],
+    ),
     # what a viewer draws: snapshots only
     (
         "mirosot_sim.frame",
@@ -57,6 +63,7 @@ CASES = [
             "mirosot_sim.team",
             "mirosot_sim.match",
             "mirosot_sim.cli",
+            "mirosot_sim.envs",
             "gymnasium",
         ],
     ),
@@ -70,6 +77,7 @@ CASES = [
             "mirosot_sim.team",
             "mirosot_sim.match",
             "mirosot_sim.cli",
+            "mirosot_sim.envs",
             "gymnasium",
             "planners",
         ],
@@ -90,6 +98,10 @@ CASES = [
             "planners",
         ],
     ),
+    # the envs: gymnasium, never the CLI; pettingzoo only for the parallel env, and the
+    # renderer (pygame) only when a render mode asks for it
+    ("mirosot_sim.envs", ["mirosot_sim.cli", "pettingzoo", "pygame", "stable_baselines3"]),
+    ("mirosot_sim.envs.parallel", ["mirosot_sim.cli", "pygame"]),
 ]
 
 

@@ -54,6 +54,12 @@ def test_benchmarks_run(tmp_path):
         str(SCRIPTS / "bench_video.py"), "--league", "small", "--seconds", "2", "--width", "200"
     )
     assert "drawing alone" in out and "x real time" in out and "bytes a row" in out
+    out = run(
+        str(SCRIPTS / "bench_env.py"), "--steps", "20", "--vec-steps", "10", "--repeat", "1",
+        "--frames", "5",
+    )  # fmt: skip
+    assert "Match3v3-v0" in out and "async x 2" in out and "x rSoccer" in out
+    assert "rendering:" in out and "frames/s" in out
     out = run(str(SCRIPTS / "bench_planners.py"), "--repeats", "3")
     assert "kernels:" in out and "bezier_like" in out and "joint call" in out
     if "compiled by numba" in out:  # the numpy reference is timed beside the kernels

@@ -84,18 +84,21 @@ def test_repair_achieves_clearance_on_random_scenes(name):
     for _ in range(150):
         start, goal, obs = random_scene(rng)
         path = planner.plan(start, goal, obs)
+        near_start = np.hypot(*(obs - start[:2]).T).min() < CLEAR
+        to_goal = np.hypot(*(obs - goal[:2]).T).min()
+        near_goal = 0.07 <= to_goal < CLEAR  # (nearer, it is what the robot goes to)
+        if to_goal < 0.07:
+            continue  # the robot goes to that obstacle: a case of its own (test_strike_*)
         polyline = np.hypot(*(path.points[:, None] - obs[None]).transpose(2, 0, 1)).min()
         # the reported value is never optimistic, and only left out when it is far
         assert path.min_clearance <= polyline + 1e-12 or polyline >= 2 * CLEAR
-        near_start = np.hypot(*(obs - start[:2]).T).min() < CLEAR
-        near_goal = np.hypot(*(obs - goal[:2]).T).min() < CLEAR
         if path.clear and not near_start:
             # both the tracked polyline and the true curve keep the clearance
             assert path.min_clearance >= CLEAR
             assert dense_clearance(path, obs) >= CLEAR - 2e-3
         if near_goal:
             assert not path.clear  # an obstacle on the goal cannot be avoided
-        elif not near_start:
+        elif not near_start and to_goal >= CLEAR:
             fixable += 1
             succeeded += path.clear
             repaired += path.repaired

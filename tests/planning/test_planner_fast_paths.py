@@ -40,10 +40,13 @@ def test_paths_run_from_start_to_goal_and_report_clearance_honestly(name):
             np.testing.assert_allclose(path.points[-1], gl[b, :2], atol=1e-12)
             assert np.all(np.diff(path.s) >= 0)
             assert np.isfinite(path.curvature).all() and np.isfinite(path.heading).all()
-            # min_clearance is the polyline's: never above the distance to any vertex
-            vertex = np.hypot(*(path.points[:, None] - obs[b][None]).transpose(2, 0, 1)).min()
+            # min_clearance is the polyline's: never above the distance to any vertex (the
+            # obstacle a goal is on is what the robot goes to: not counted near the goal)
+            far = np.hypot(*(obs[b] - gl[b, :2]).T) >= path.clearance
+            vertex = np.hypot(*(path.points[:, None] - obs[b][far][None]).transpose(2, 0, 1))
+            vertex = vertex.min() if vertex.size else np.inf
             assert path.min_clearance <= vertex + 1e-12 or vertex >= 2 * CLEAR
-            if np.hypot(*(obs[b] - st[b, :2]).T).min() >= CLEAR:  # none touched at the start
+            if np.hypot(*(obs[b] - st[b, :2]).T).min() >= CLEAR and far.all():  # plain cases
                 assert path.clear == (path.min_clearance >= CLEAR)
 
 

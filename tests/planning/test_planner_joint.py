@@ -53,12 +53,13 @@ def test_plan_together_rejects_bad_input_by_name():
 
 
 def test_reported_clearance_is_exact_for_an_obstacle_on_the_goal():
-    # An obstacle 5 cm from the goal cannot be avoided: the path is not clear, and the
-    # reported clearance is the polyline's distance to it (the planner's lower bound
-    # sqrt(d² - h²/4), h the longest of the 47 segments), not a placeholder.
+    # An obstacle 9 cm from the goal (a robot beside it, farther than a ball could be)
+    # cannot be avoided: the path is not clear, and the reported clearance is the
+    # polyline's distance to it (the planner's lower bound sqrt(d² - h²/4), h the longest
+    # segment), not a placeholder.
     p = get_planner("bezier_like")
-    path = p.plan((0.0, 0.0, 0.0, 0.0), (1.0, 0.0, 0.0), [[1.05, 0.0], [0.5, 0.6]])
-    true = np.hypot(*(path.points - [1.05, 0.0]).T).min()
+    path = p.plan((0.0, 0.0, 0.0, 0.0), (1.0, 0.0, 0.0), [[1.09, 0.0], [0.5, 0.6]])
+    true = np.hypot(*(path.points - [1.09, 0.0]).T).min()
     assert not path.clear
     assert 0.0 < path.min_clearance <= true
     h = np.hypot(*np.diff(path.points, axis=0).T).max()

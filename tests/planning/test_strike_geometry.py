@@ -104,20 +104,21 @@ def test_a_face_pointing_into_a_touching_obstacle_is_refused():
     assert _face(0.0, obs=obs) == -1
 
 
-def test_a_touching_obstacle_may_not_come_closer_and_a_struck_one_is_not_checked_near_the_goal():
+def test_a_touching_obstacle_may_not_come_closer_and_the_ball_at_the_goal_is_not_checked():
     start, goal = np.array([0.0, 0.0]), np.array([1.0, 0.0])
     obs = np.array([[0.0, 0.1], [1.05, 0.0], [0.5, 0.5]])
-    need, struck = clearance.required(start, goal, obs, 0.121, True, 0.07)
+    need, struck = clearance.required(start, goal, obs, 0.121, 0.07)
     assert need[0] == pytest.approx(0.1 - clearance.NEAR_SLACK) and need[2] == 0.121
     assert struck.tolist() == [False, True, False]
     line = np.column_stack([np.linspace(0, 1, 50), np.zeros(50)])
     s = np.linspace(0, 1, 50)
     ok, dmin, tight, blocked = clearance.report(line, s, obs, need, struck, goal, 0.121, 0.015)
     assert ok and math.isinf(tight) and math.isinf(blocked)
-    # without the strike the ball near the goal blocks the end of the path
-    need, struck = clearance.required(start, goal, obs, 0.121, False, 0.07)
+    # a robot beside the goal (farther than the ball could be) blocks the end of the path
+    obs[1] = [1.09, 0.0]
+    need, struck = clearance.required(start, goal, obs, 0.121, 0.07)
     ok, dmin, tight, blocked = clearance.report(line, s, obs, need, struck, goal, 0.121, 0.015)
-    assert not ok and 0.9 < tight <= blocked < 1.0
+    assert not ok and 0.9 < tight <= blocked <= 1.0
 
 
 @pytest.mark.parametrize(
