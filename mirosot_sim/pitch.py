@@ -233,4 +233,6 @@ class Pitch:
             "field_half_width": self.half_width,
             "field_corner": self.corner,
             "field_margin": margin,
+            "field_goal_area_depth": self.goal_area_depth,
+            "field_goal_area_half_width": self.goal_area_half_width,
         }

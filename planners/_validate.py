@@ -77,8 +77,8 @@ def run_in(value, batch: int) -> np.ndarray:
     return arr
 
 
-def faces(value, batch: int) -> np.ndarray:
-    """Face hints (B,) in {-1, 0, +1}: None (no hint), a scalar or (B,)."""
+def faces(value, batch: int, name: str = "faces") -> np.ndarray:
+    """Face hints (or keep-out sides) (B,) in {-1, 0, +1}: None (0), a scalar or (B,)."""
     if value is None:
         return np.zeros(batch, dtype=np.intp)
     if isinstance(value, int) and value in (-1, 0, 1):
@@ -87,9 +87,9 @@ def faces(value, batch: int) -> np.ndarray:
     if arr.ndim == 0:
         arr = np.full(batch, arr)
     if arr.shape != (batch,):
-        raise ValueError(f"faces must be a number or have shape (B={batch},), got {arr.shape}")
+        raise ValueError(f"{name} must be a number or have shape (B={batch},), got {arr.shape}")
     out = arr.astype(np.intp)
     if not (np.array_equal(out, arr) and max(out.tolist(), default=0) <= 1
             and min(out.tolist(), default=0) >= -1):  # fmt: skip
-        raise ValueError(f"faces must be -1, 0 or +1, got {arr.tolist()}")
+        raise ValueError(f"{name} must be -1, 0 or +1, got {arr.tolist()}")
     return out

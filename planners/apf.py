@@ -44,8 +44,8 @@ class APFPlanner(Planner):
 
     def _plan_arrays(self, req: Request) -> PathBatch:
         cfg = self.config
-        kept, ends, lengths, faces, direct = approach.prepare(
-            req.starts, req.goals, req.obstacles, req.run_in, req.faces, cfg
+        kept, ends, lengths, faces, direct, fields = approach.prepare(
+            req.starts, req.goals, req.obstacles, req.run_in, req.faces, cfg, req.keep_out
         )
         starts, goals, obs = req.starts, ends, req.obstacles
         B, k = starts.shape[0], obs.shape[1]
@@ -93,4 +93,4 @@ class APFPlanner(Planner):
             pts[:, i + 1] = x
             count += active
         lines = resample(pts, count, goals, cfg.num_points)
-        return finish(lines, req, kept, ends, lengths, faces, direct, cfg, self.name)
+        return finish(lines, req, kept, ends, lengths, faces, direct, fields, cfg, self.name)

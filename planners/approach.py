@@ -26,7 +26,7 @@ import math
 
 import numpy as np
 
-from .field import clamp_point
+from .field import clamp_point, keep_out_box, leave_box, with_plane
 
 TWO_PI = 2.0 * math.pi
 # Below this forward speed (m/s) a robot counts as at rest: its face is free.
@@ -55,7 +55,10 @@ def room_behind(gx: float, gy: float, gth: float, limits: tuple[float, float, fl
     """How far (m) the field extends behind (gx, gy) against the heading gth."""
     ux, uy = -math.cos(gth), -math.sin(gth)
     room = math.inf
-    xl, yl, cut = limits
+    xl, yl, cut, a, b, c = limits
+    d = a * ux + b * uy
+    if d > 1e-12:
+        room = (c - a * gx - b * gy) / d
     for lim, p, d in ((xl, gx, ux), (yl, gy, uy)):
         if d > 1e-12:
             room = min(room, (lim - p) / d)
@@ -104,7 +107,7 @@ def run_in_end(
     gy: float,
     gth: float,
     run_in: float,
-    limits: tuple[float, float, float] = (math.inf, math.inf, math.inf),
+    limits: tuple = (math.inf, math.inf, math.inf, 0.0, 0.0, math.inf),
     obstacles: np.ndarray | None = None,
     clearance: float = 0.0,
     struck: float = 0.0,
@@ -180,6 +183,49 @@ def choose_face(
     return best
 
 
+# A robot that must turn round a keep-out box's corner is sent to a point this far (m)
+# inside the corner's region on both lines (more than the controller's arrival tolerance,
+# so it enters the region before it could stop short of it).
+CORNER_STEP = 0.04
+
+
+def robot_field(cfg, x0, y0, gx, gy, gth, run_in, keep):
+    """(goal x, goal y, goal heading, run-in, limits, box): a robot's goal moved onto the
+    field and out of its keep-out box, the limits its path keeps and the box itself.
+
+    The path keeps to one of the three half-planes round the box (in front, beside at
+    +y, beside at -y; see :mod:`planners.field`) that holds both the robot and its goal.
+    Where none does, the robot heads first for the corner between the box's front and the
+    side it must reach (or leave): that corner's point is its goal for now, facing the
+    real goal, without a run-in. A robot in the box leaves it by the front.
+    """
+    limits = cfg.field.limits
+    box = keep_out_box(cfg, keep)
+    gx, gy = leave_box(*clamp_point(gx, gy, limits), box)
+    side, front, half = box
+    if side == 0.0:
+        return gx, gy, gth, run_in, limits, box
+    planes = (
+        with_plane(limits, side, 0.0, front),  # in front
+        with_plane(limits, 0.0, -1.0, -half),  # beside, +y
+        with_plane(limits, 0.0, 1.0, -half),  # beside, -y
+    )
+    at = (side * x0 <= front, y0 >= half, y0 <= -half)
+    to = (side * gx <= front, gy >= half, gy <= -half)
+    if not any(at):  # in the box
+        gx, gy = clamp_point(gx, gy, planes[0])
+        return gx, gy, gth, run_in, planes[0], box
+    for k in range(3):
+        if at[k] and to[k]:
+            return gx, gy, gth, run_in, planes[k], box
+    if at[0]:  # in front: round the corner on the goal's side
+        sy, plane = (1.0 if to[1] else -1.0), planes[0]
+    else:  # beside: round the corner on its own side
+        sy, plane = (1.0 if at[1] else -1.0), planes[1 if at[1] else 2]
+    wx, wy = side * (front - CORNER_STEP), sy * (half + CORNER_STEP)
+    return wx, wy, math.atan2(gy - wy, gx - wx), 0.0, plane, box
+
+
 def prepare(
     starts: np.ndarray,
     goals: np.ndarray,
@@ -187,21 +233,25 @@ def prepare(
     run_in: np.ndarray,
     hints: np.ndarray,
     cfg,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    keep_out: np.ndarray | None = None,
+):
     """Goals kept on the field (B, 3), approach ends E (B, 3) [x, y, θg], run-in lengths
-    used (B,), faces (B,) and direct approaches (B,) for a batch, robot by robot (the
-    field planners' front end)."""
+    used (B,), faces (B,), direct approaches (B,) and each robot's (limits, box), robot by
+    robot (the field planners' front end)."""
     B = starts.shape[0]
     ends, lengths, faces = np.empty((B, 3)), np.empty(B), np.empty(B, dtype=np.intp)
     direct = np.zeros(B, dtype=bool)
     kept = np.array(goals, dtype=np.float64)
     allow = bool(getattr(cfg, "allow_reverse", True))
-    limits = cfg.field.limits
+    fields = []
     for b in range(B):
         x0, y0, th, v = (float(a) for a in starts[b])
-        gx, gy = clamp_point(float(goals[b, 0]), float(goals[b, 1]), limits)
-        gth = float(goals[b, 2])
-        kept[b, :2] = gx, gy
+        keep = 0 if keep_out is None else int(keep_out[b])
+        gx, gy, gth, length, limits, box = robot_field(
+            cfg, x0, y0, *(float(a) for a in goals[b]), float(run_in[b]), keep
+        )
+        fields.append((limits, box))
+        kept[b] = gx, gy, gth
         struck = cfg.strike_radius
         ex, ey, lengths[b], direct[b] = run_in_end(
             x0,
@@ -211,7 +261,7 @@ def prepare(
             gx,
             gy,
             gth,
-            float(run_in[b]),
+            length,
             limits,
             obstacles[b],
             cfg.clearance,
@@ -236,4 +286,4 @@ def prepare(
             gy,
             struck,
         )
-    return kept, ends, lengths, faces, direct
+    return kept, ends, lengths, faces, direct, fields

@@ -29,7 +29,9 @@ class ClearanceConfig:
     Clearance: a path keeps robot_radius + obstacle_radius + margin from every obstacle
     centre (7.5 cm square robots: a 0.053 m bounding circle each).
     Field: the pitch the paths stay on (half length and width, corner triangle legs, the
-    margin a robot centre keeps from the walls); field_half_length = 0: unbounded.
+    margin a robot centre keeps from the walls); field_half_length = 0: unbounded. The
+    goal areas (depth, half width; 0: none) grown by keep_out_margin are what a field
+    robot keeps out of on its own side (a request's ``keep_out``, :mod:`planners.field`).
     Faces (:mod:`planners.approach`): allow_reverse lets a robot drive on its back face;
     face_hysteresis (rad) and face_speed_cost (rad per m/s) weigh a change of face.
     Strikes: an obstacle centred within strike_radius of a goal is what the robot goes to
@@ -44,6 +46,9 @@ class ClearanceConfig:
     field_half_width: float = 0.0
     field_corner: float = 0.0
     field_margin: float = 0.045
+    field_goal_area_depth: float = 0.0
+    field_goal_area_half_width: float = 0.0
+    keep_out_margin: float = 0.054  # m: the robot's half-diagonal (53.03 mm), rounded up
     allow_reverse: bool = True
     face_hysteresis: float = 0.3
     face_speed_cost: float = 1.0
@@ -114,24 +119,37 @@ def make_config(cls: type, params: dict[str, Any], planner: str):
 @dataclasses.dataclass(frozen=True)
 class Request:
     """A validated batch: starts (B, 4), goals (B, 3), obstacles (B, k, 2) float64; run_in
-    (B,) m >= 0; faces (B,) hints in {-1, 0, +1} (0: none)."""
+    (B,) m >= 0; faces (B,) hints in {-1, 0, +1} (0: none); keep_out (B,) the side (±1)
+    of the goal area each robot keeps out of (0: none)."""
 
     starts: np.ndarray
     goals: np.ndarray
     obstacles: np.ndarray
     run_in: np.ndarray
     faces: np.ndarray
+    keep_out: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.keep_out is None:
+            object.__setattr__(self, "keep_out", np.zeros(len(self), dtype=np.intp))
 
     def __len__(self) -> int:
         return self.starts.shape[0]
 
 
-def make_request(starts, goals, obstacles=None, run_in=None, faces=None) -> Request:
+def make_request(starts, goals, obstacles=None, run_in=None, faces=None, keep_out=None) -> Request:
     """Validate and normalise a batch (errors name the bad value)."""
     s, g = _validate.batch_arrays(starts, goals)
     B = s.shape[0]
     obs = _validate.obstacles(obstacles, batch=B)
-    return Request(s, g, obs, _validate.run_in(run_in, B), _validate.faces(faces, B))
+    return Request(
+        s,
+        g,
+        obs,
+        _validate.run_in(run_in, B),
+        _validate.faces(faces, B),
+        _validate.faces(keep_out, B, "keep_out"),
+    )
 
 
 class Planner(ABC):
@@ -160,10 +178,13 @@ class Planner(ABC):
         """Plan requests of planners with equal joint keys at once, one batch each."""
         raise NotImplementedError(f"{cls.__name__} does not plan jointly")
 
-    def plan(self, start, goal, obstacles=None, *, run_in: float = 0.0, face: int = 0) -> Path:
+    def plan(
+        self, start, goal, obstacles=None, *, run_in: float = 0.0, face: int = 0, keep_out: int = 0
+    ) -> Path:
         """One path: start (x, y, θ, v), goal (x, y, θg), obstacles (k, 2); run_in m of
         straight approach on the goal heading; face: the face driven last (for hysteresis:
-        pass the previous path's ``face``), 0 for none."""
+        pass the previous path's ``face``), 0 for none; keep_out: the side (±1) of the goal
+        area to keep out of (0: none)."""
         s, g = _validate.start_goal(start, goal)
         obs = _validate.obstacles(obstacles)
         req = Request(
@@ -172,10 +193,13 @@ class Planner(ABC):
             obs[None],
             _validate.run_in(run_in, 1),
             _validate.faces(face, 1),
+            _validate.faces(keep_out, 1, "keep_out"),
         )
         return self._plan_arrays(req)[0]
 
-    def plan_batch(self, starts, goals, obstacles=None, *, run_in=None, faces=None) -> PathBatch:
+    def plan_batch(
+        self, starts, goals, obstacles=None, *, run_in=None, faces=None, keep_out=None
+    ) -> PathBatch:
         """B paths at once: starts (B, 4), goals (B, 3), obstacles (B, k, 2) or (k, 2),
-        run_in (B,) or a scalar, faces (B,) hints; a PathBatch (a sequence of Path)."""
-        return self._plan_arrays(make_request(starts, goals, obstacles, run_in, faces))
+        run_in (B,) or a scalar, faces (B,) hints, keep_out (B,) sides; a PathBatch."""
+        return self._plan_arrays(make_request(starts, goals, obstacles, run_in, faces, keep_out))

@@ -17,6 +17,7 @@ import numpy as np
 
 from .approach import (
     BLOCKED_CONE,
+    CORNER_STEP,
     FUNNEL_SLOPE,
     FUNNEL_SLOPE_IN,
     FUNNEL_SPEED,
@@ -28,6 +29,7 @@ from .approach import (
 )
 from .bezier import bernstein_like_derivatives
 from .clearance import FAR, NEAR_SLACK, NEAR_SLACK_BLOCKED
+from .field import keep_out_box
 from .path import PathBatch
 from .tuning import MIN_PUSH_WEIGHT, OVERSHOOT, STEP_LIMIT
 
@@ -52,12 +54,17 @@ _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
     F_XL,
     F_YL,
     F_CUT,
-) = range(17)
+    F_KEEP_FRONT,
+    F_KEEP_HALF,
+) = range(19)
 I_HEADING, I_STRAIGHT_END, I_MAX_OBS, I_ITERS, I_REVERSE, I_RUN_POINTS = range(6)
 
 
 @_jit
-def _clamp(x, y, xl, yl, cut):
+def _clamp(x, y, xl, yl, cut, pa, pb, pc):
+    excess = pa * x + pb * y - pc
+    if excess > 0.0:
+        x, y = x - pa * excess, y - pb * excess
     if xl == np.inf:
         return x, y
     x, y = min(max(x, -xl), xl), min(max(y, -yl), yl)
@@ -69,9 +76,12 @@ def _clamp(x, y, xl, yl, cut):
 
 
 @_jit
-def _room_behind(gx, gy, gth, xl, yl, cut):
+def _room_behind(gx, gy, gth, xl, yl, cut, pa, pb, pc):
     ux, uy = -math.cos(gth), -math.sin(gth)
     room = np.inf
+    d = pa * ux + pb * uy
+    if d > 1e-12:
+        room = (pc - pa * gx - pb * gy) / d
     for k in range(2):
         lim, p, d = (xl, gx, ux) if k == 0 else (yl, gy, uy)
         if d > 1e-12:
@@ -104,10 +114,12 @@ def _free_behind(gx, gy, gth, length, obs, clearance, struck):
 
 
 @_jit
-def _run_in_end(x0, y0, theta, v, gx, gy, gth, run_in, xl, yl, cut, obs, clearance, struck):
+def _run_in_end(
+    x0, y0, theta, v, gx, gy, gth, run_in, xl, yl, cut, pa, pb, pc, obs, clearance, struck
+):
     if run_in <= 0.0:
         return gx, gy, 0.0, False
-    run_in = min(run_in, _room_behind(gx, gy, gth, xl, yl, cut))
+    run_in = min(run_in, _room_behind(gx, gy, gth, xl, yl, cut, pa, pb, pc))
     run_in = _free_behind(gx, gy, gth, run_in, obs, clearance, struck)
     ux, uy = math.cos(gth), math.sin(gth)
     rx, ry = x0 - gx, y0 - gy
@@ -208,13 +220,18 @@ def _closest(px, py, obs, gx, gy, struck, clearance, idx, d2, look):
         best, at = np.inf, 0
         if look[j]:
             ox, oy = obs[j, 0], obs[j, 1]
-            for i in range(m):
-                dx, dy = px[i] - ox, py[i] - oy
-                d = dx * dx + dy * dy
-                if d < best:
-                    if struck[j] and math.hypot(px[i] - gx, py[i] - gy) < clearance:
-                        continue
-                    best, at = d, i
+            if not struck[j]:
+                for i in range(m):
+                    dx, dy = px[i] - ox, py[i] - oy
+                    d = dx * dx + dy * dy
+                    if d < best:
+                        best, at = d, i
+            else:
+                for i in range(m):
+                    dx, dy = px[i] - ox, py[i] - oy
+                    d = dx * dx + dy * dy
+                    if d < best and math.hypot(px[i] - gx, py[i] - gy) >= clearance:
+                        best, at = d, i
         idx[j], d2[j] = at, best
 
 
@@ -226,7 +243,7 @@ def _root(group, a):
 
 
 @_jit
-def _passing_sides(px, py, idx, obs, clearance, xl, yl, cut, sides, seen):
+def _passing_sides(px, py, idx, obs, clearance, xl, yl, cut, pa, pb, pc, sides, seen):
     """bezier_planner.passing_sides for the obstacles ``seen`` (the others get 0)."""
     k, m = obs.shape[0], px.shape[0]
     nx, ny, lean = np.empty(k), np.empty(k), np.empty(k)
@@ -259,27 +276,45 @@ def _passing_sides(px, py, idx, obs, clearance, xl, yl, cut, sides, seen):
                 total += lean[a]
         side = -1.0 if total >= 0.0 else 1.0
         ox, oy = obs[j, 0], obs[j, 1]
-        here = _room(ox, oy, side * nx[j], side * ny[j], clearance, xl, yl, cut)
-        if not here and _room(ox, oy, -side * nx[j], -side * ny[j], clearance, xl, yl, cut):
+        here = _room(ox, oy, side * nx[j], side * ny[j], clearance, xl, yl, cut, pa, pb, pc)
+        there = _room(ox, oy, -side * nx[j], -side * ny[j], clearance, xl, yl, cut, pa, pb, pc)
+        if not here and there:
             side = -side
         sides[j, 0], sides[j, 1] = side * nx[j], side * ny[j]
 
 
 @_jit
-def _room(ox, oy, nx, ny, clearance, xl, yl, cut):
+def _room(ox, oy, nx, ny, clearance, xl, yl, cut, pa, pb, pc):
     qx, qy = ox + clearance * nx, oy + clearance * ny
-    cx, cy = _clamp(qx, qy, xl, yl, cut)
+    cx, cy = _clamp(qx, qy, xl, yl, cut, pa, pb, pc)
     return cx == qx and cy == qy
 
 
 @_jit
 def plan(
-    starts, goals, obs, run_in, hints, lam_rows, stacks, fp, ip, points, rows, per, ints, ctrl
+    starts,
+    goals,
+    obs,
+    run_in,
+    hints,
+    keep,
+    lam_rows,
+    stacks,
+    fp,
+    ip,
+    goals_out,
+    points,
+    rows,
+    per,
+    ints,
+    ctrl,
 ):
-    """Plan B robots (``bezier_planner.plan_one`` each). stacks (3, L, N, N, m): basis
-    values and derivatives, [kind, λ row, order, point, sample]. Writes the PathBatch rows:
-    points (B, M, 2); rows (3, B, M) s, curvature, heading; per (4, B) min_clearance,
-    tight_s, blocked_s, run_in_s; ints (5, B) clear, repaired, face, count, order; ctrl."""
+    """Plan B robots (``bezier_planner.plan_one`` each); keep (B,) the side of the goal
+    area each keeps out of (0: none). stacks (3, L, N, N, m): basis values and
+    derivatives, [kind, λ row, order, point, sample]. Writes the PathBatch rows: goals_out
+    (B, 3); points (B, M, 2); rows (3, B, M) s, curvature, heading; per (4, B)
+    min_clearance, tight_s, blocked_s, run_in_s; ints (5, B) clear, repaired, face, count,
+    order; ctrl."""
     V, D1, D2 = stacks[0], stacks[1], stacks[2]
     s, curv, heading = rows[0], rows[1], rows[2]
     dmin, tight, blocked, run_at = per[0], per[1], per[2], per[3]
@@ -304,12 +339,21 @@ def plan(
     for b in range(B):
         ob = obs[b]
         x0, y0, th, v = starts[b, 0], starts[b, 1], starts[b, 2], starts[b, 3]
-        gx, gy = _clamp(goals[b, 0], goals[b, 1], xl, yl, cut)
-        gth = goals[b, 2]
-        rin = run_in[b]
+        # approach.robot_field: the goal on the field and out of the keep-out box
+        kside = float(keep[b]) if fp[F_KEEP_FRONT] < np.inf else 0.0
+        kfront, khalf = fp[F_KEEP_FRONT], fp[F_KEEP_HALF]
+        gx, gy = _clamp(goals[b, 0], goals[b, 1], xl, yl, cut, 0.0, 0.0, np.inf)
+        gx, gy = _leave_box(gx, gy, kside, kfront, khalf)
+        gth, rin = goals[b, 2], run_in[b]
+        pa, pb, pc = 0.0, 0.0, np.inf
+        if kside != 0.0:
+            gx, gy, gth, rin, pa, pb, pc = _keep_plane(
+                x0, y0, gx, gy, gth, rin, kside, kfront, khalf, xl, yl, cut
+            )
+        goals_out[b, 0], goals_out[b, 1], goals_out[b, 2] = gx, gy, gth
         struck_r = fp[F_STRIKE]
         ex, ey, length, direct = _run_in_end(
-            x0, y0, th, v, gx, gy, gth, rin, xl, yl, cut, ob, R, struck_r
+            x0, y0, th, v, gx, gy, gth, rin, xl, yl, cut, pa, pb, pc, ob, R, struck_r
         )
         face = _choose_face(
             th,
@@ -335,7 +379,14 @@ def plan(
         dist = math.hypot(ex - x0, ey - y0)
         d_ahead = min(fp[F_AHEAD_BASE] + fp[F_AHEAD_GAIN] * abs(v), fp[F_AHEAD_FRAC] * dist)
         ax, ay = _clamp(
-            x0 + face * d_ahead * math.cos(th), y0 + face * d_ahead * math.sin(th), xl, yl, cut
+            x0 + face * d_ahead * math.cos(th),
+            y0 + face * d_ahead * math.sin(th),
+            xl,
+            yl,
+            cut,
+            pa,
+            pb,
+            pc,
         )
         n_tail = 1
         tail_x[0], tail_y[0] = ex, ey
@@ -349,7 +400,14 @@ def plan(
                 if f == 2.0 and not ip[I_STRAIGHT_END]:
                     continue
                 tail_x[n_tail], tail_y[n_tail] = _clamp(
-                    ex - f * d_b * math.cos(gth), ey - f * d_b * math.sin(gth), xl, yl, cut
+                    ex - f * d_b * math.cos(gth),
+                    ey - f * d_b * math.sin(gth),
+                    xl,
+                    yl,
+                    cut,
+                    pa,
+                    pb,
+                    pc,
                 )
                 n_tail += 1
             tail_x[n_tail], tail_y[n_tail] = ex, ey
@@ -372,7 +430,7 @@ def plan(
             for j in range(k):
                 seen[j] = _within(ob[j, 0], ob[j, 1], box, fp[F_CORRIDOR] + R)
             _closest(px, py, ob, gx, gy, struck, R, idx, d2, seen)
-            _passing_sides(px, py, idx, ob, R, xl, yl, cut, sides, seen)
+            _passing_sides(px, py, idx, ob, R, xl, yl, cut, pa, pb, pc, sides, seen)
             n_near = 0
             for j in range(k):
                 if d2[j] < fp[F_CORRIDOR] ** 2 and need[j] == R:
@@ -396,7 +454,7 @@ def plan(
                 qx = ob[j, 0] + fp[F_OFFSET] * R * sides[j, 0]
                 qy = ob[j, 1] + fp[F_OFFSET] * R * sides[j, 1]
                 mem_j[n_mem] = j
-                mem_x[n_mem], mem_y[n_mem] = _clamp(qx, qy, xl, yl, cut)
+                mem_x[n_mem], mem_y[n_mem] = _clamp(qx, qy, xl, yl, cut, pa, pb, pc)
                 n_mem += 1
 
         # --- repair
@@ -463,7 +521,14 @@ def plan(
                     continue
                 step = min(OVERSHOOT * lack / w, STEP_LIMIT * R)
                 mem_x[slot], mem_y[slot] = _clamp(
-                    mem_x[slot] + step * sides[j, 0], mem_y[slot] + step * sides[j, 1], xl, yl, cut
+                    mem_x[slot] + step * sides[j, 0],
+                    mem_y[slot] + step * sides[j, 1],
+                    xl,
+                    yl,
+                    cut,
+                    pa,
+                    pb,
+                    pc,
                 )
                 changed = True
             if turn_x * turn_x + turn_y * turn_y > 0.0:
@@ -471,7 +536,14 @@ def plan(
                 d = math.hypot(qx - x0, qy - y0)
                 if d > 1e-9:
                     ax, ay = _clamp(
-                        x0 + d_ahead * (qx - x0) / d, y0 + d_ahead * (qy - y0) / d, xl, yl, cut
+                        x0 + d_ahead * (qx - x0) / d,
+                        y0 + d_ahead * (qy - y0) / d,
+                        xl,
+                        yl,
+                        cut,
+                        pa,
+                        pb,
+                        pc,
                     )
                     changed = True
             n = _polygon(x0, y0, ax, ay, mem_x, mem_y, n_mem, tail_x, tail_y, n_tail, cx, cy)
@@ -517,7 +589,7 @@ def plan(
             points[b, i, 0], points[b, i, 1] = points[b, M - 1, 0], points[b, M - 1, 1]
             s[b, i], heading[b, i], curv[b, i] = s[b, M - 1], heading[b, M - 1], 0.0
         clear, low, tight_s, blocked_s = _report(
-            points[b], s[b], M, ob, need, struck, gx, gy, R, fp[F_MARGIN]
+            points[b], s[b], M, ob, need, struck, gx, gy, R, fp[F_MARGIN], kside, kfront, khalf
         )
         ints[0, b], ints[1, b], ints[2, b], ints[3, b] = clear, repaired, face, M
         dmin[b], tight[b], blocked[b] = low, tight_s, blocked_s
@@ -545,59 +617,114 @@ def _polygon(x0, y0, ax, ay, mem_x, mem_y, n_mem, tail_x, tail_y, n_tail, cx, cy
 
 
 @_jit
-def _report(pts, s, M, obs, need, struck, gx, gy, clearance, margin):
+def _report(pts, s, M, obs, need, struck, gx, gy, clearance, margin, kside, kfront, khalf):
     """clearance.report for the first M samples of pts."""
     k = obs.shape[0]
+    into = _entering(pts, M, kside, kfront, khalf)
     if k == 0:
+        if into < M:
+            return False, np.inf, s[into], s[into]
         return True, np.inf, np.inf, np.inf
     hmax = 0.0
-    for i in range(1, M):
-        hx, hy = pts[i, 0] - pts[i - 1, 0], pts[i, 1] - pts[i - 1, 1]
-        hmax = max(hmax, math.sqrt(hx * hx + hy * hy))
-    allow = 0.25 * hmax * hmax
-    any_struck = False
-    lim_tight, lim_touch = np.empty(k), np.empty(k)
-    for j in range(k):
-        any_struck = any_struck or struck[j]
-        touch = need[j] - (NEAR_SLACK_BLOCKED - NEAR_SLACK) if need[j] < clearance else need[j]
-        touch = min(touch, clearance - margin)
-        lim_tight[j] = need[j] * need[j] + allow
-        lim_touch[j] = touch * touch + allow
     lo_x, hi_x, lo_y, hi_y = np.inf, -np.inf, np.inf, -np.inf
     for i in range(M):
+        if i:
+            hx, hy = pts[i, 0] - pts[i - 1, 0], pts[i, 1] - pts[i - 1, 1]
+            hmax = max(hmax, hx * hx + hy * hy)
         lo_x, hi_x = min(lo_x, pts[i, 0]), max(hi_x, pts[i, 0])
         lo_y, hi_y = min(lo_y, pts[i, 1]), max(hi_y, pts[i, 1])
+    allow = 0.25 * hmax
     reach = FAR * clearance + math.sqrt(allow)  # no farther obstacle matters here
-    look = np.empty(k, dtype=np.bool_)
-    for j in range(k):
-        look[j] = (
-            lo_x - reach <= obs[j, 0] <= hi_x + reach and lo_y - reach <= obs[j, 1] <= hi_y + reach
-        )
-    low = np.inf
-    tight_s = blocked_s = np.inf
+    near_goal = np.empty(M, dtype=np.bool_)
     for i in range(M):
-        near_goal = any_struck and math.hypot(pts[i, 0] - gx, pts[i, 1] - gy) < clearance
-        for j in range(k):
-            if not look[j] or (near_goal and struck[j]):
+        near_goal[i] = math.hypot(pts[i, 0] - gx, pts[i, 1] - gy) < clearance
+    low = np.inf
+    first_tight = first_blocked = M  # the first sample breaking each rule
+    for j in range(k):
+        ox, oy = obs[j, 0], obs[j, 1]
+        if not (lo_x - reach <= ox <= hi_x + reach and lo_y - reach <= oy <= hi_y + reach):
+            continue
+        touch = need[j] - (NEAR_SLACK_BLOCKED - NEAR_SLACK) if need[j] < clearance else need[j]
+        touch = min(touch, clearance - margin)
+        lim_tight, lim_touch = need[j] * need[j] + allow, touch * touch + allow
+        skip = struck[j]
+        for i in range(M):
+            if skip and near_goal[i]:
                 continue
-            dx, dy = pts[i, 0] - obs[j, 0], pts[i, 1] - obs[j, 1]
+            dx, dy = pts[i, 0] - ox, pts[i, 1] - oy
             d = dx * dx + dy * dy
             if d < low:
                 low = d
-            if d < lim_tight[j] and tight_s == np.inf:
-                tight_s = s[i]
-            if d < lim_touch[j] and blocked_s == np.inf:
-                blocked_s = s[i]
+            if d < lim_tight and i < first_tight:
+                first_tight = i
+            if d < lim_touch and i < first_blocked:
+                first_blocked = i
+    first_tight, first_blocked = min(first_tight, into), min(first_blocked, into)
     low -= allow
     dmin = math.sqrt(max(low, 0.0)) if low < np.inf else np.inf
     if dmin >= FAR * clearance:
         dmin = np.inf
-    return tight_s == np.inf, dmin, tight_s, blocked_s
+    tight_s = s[first_tight] if first_tight < M else np.inf
+    blocked_s = s[first_blocked] if first_blocked < M else np.inf
+    return first_tight == M, dmin, tight_s, blocked_s
+
+
+@_jit
+def _inside(x, y, kside, kfront, khalf):
+    return kside != 0.0 and kside * x > kfront and abs(y) < khalf
+
+
+@_jit
+def _entering(pts, M, kside, kfront, khalf):
+    """clearance.entering for the first M samples."""
+    if kside == 0.0:
+        return M
+    i = 0
+    while i < M and _inside(pts[i, 0], pts[i, 1], kside, kfront, khalf):
+        i += 1
+    while i < M and not _inside(pts[i, 0], pts[i, 1], kside, kfront, khalf):
+        i += 1
+    return i
+
+
+@_jit
+def _leave_box(x, y, kside, kfront, khalf):
+    """field.leave_box."""
+    if not _inside(x, y, kside, kfront, khalf):
+        return x, y
+    if kside * x - kfront <= khalf - abs(y):
+        return kside * kfront, y
+    return x, math.copysign(khalf, y) if y != 0.0 else khalf
+
+
+@_jit
+def _keep_plane(x0, y0, gx, gy, gth, rin, kside, kfront, khalf, xl, yl, cut):
+    """approach.robot_field past the box: (gx, gy, gth, run-in, a, b, c)."""
+    at_f, at_p, at_m = kside * x0 <= kfront, y0 >= khalf, y0 <= -khalf
+    to_f, to_p, to_m = kside * gx <= kfront, gy >= khalf, gy <= -khalf
+    if not (at_f or at_p or at_m):  # in the box
+        gx, gy = _clamp(gx, gy, xl, yl, cut, kside, 0.0, kfront)
+        return gx, gy, gth, rin, kside, 0.0, kfront
+    if at_f and to_f:
+        return gx, gy, gth, rin, kside, 0.0, kfront
+    if at_p and to_p:
+        return gx, gy, gth, rin, 0.0, -1.0, -khalf
+    if at_m and to_m:
+        return gx, gy, gth, rin, 0.0, 1.0, -khalf
+    if at_f:
+        sy = 1.0 if to_p else -1.0
+        pa, pb, pc = kside, 0.0, kfront
+    else:
+        sy = 1.0 if at_p else -1.0
+        pa, pb, pc = 0.0, -sy, -khalf
+    wx, wy = kside * (kfront - CORNER_STEP), sy * (khalf + CORNER_STEP)
+    return wx, wy, math.atan2(gy - wy, gx - wx), 0.0, pa, pb, pc
 
 
 def kernel_params(cfg) -> tuple[np.ndarray, np.ndarray]:
     """The float and integer parameter vectors of :func:`plan` for a BezierConfig."""
-    xl, yl, cut = cfg.field.limits
+    xl, yl, cut = cfg.field.limits[:3]
+    _, keep_front, keep_half = keep_out_box(cfg, 1)
     fp = np.array(
         [
             cfg.ahead_base,
@@ -617,6 +744,8 @@ def kernel_params(cfg) -> tuple[np.ndarray, np.ndarray]:
             xl,
             yl,
             cut,
+            keep_front,
+            keep_half,
         ]
     )
     ip = np.array(
@@ -664,6 +793,12 @@ def _zeros(B: int) -> np.ndarray:
     return out
 
 
+def _keep(keep_out, B: int) -> np.ndarray:
+    if keep_out is None:
+        return _zeros(B)
+    return np.ascontiguousarray(keep_out, dtype=np.int64)
+
+
 def plan_compiled(planner, req, lams: np.ndarray) -> PathBatch:
     """The kernel for a validated request; lams (B,) each robot's λ."""
     cfg = planner.config
@@ -682,7 +817,7 @@ def plan_compiled(planner, req, lams: np.ndarray) -> PathBatch:
     fp, ip, m, M, N = cached
     values, rows = _lam_rows(lams)
     stacks = basis_stacks(values, m, N + 1)
-    points, trio = np.empty((B, M, 2)), np.empty((3, B, M))
+    goals, points, trio = np.empty((B, 3)), np.empty((B, M, 2)), np.empty((3, B, M))
     per, ints, ctrl = np.empty((4, B)), np.empty((5, B), dtype=np.int64), np.empty((B, N, 2))
     c = np.ascontiguousarray
     plan(
@@ -691,10 +826,12 @@ def plan_compiled(planner, req, lams: np.ndarray) -> PathBatch:
         c(req.obstacles),
         c(req.run_in),
         c(req.faces, dtype=np.int64),
+        _keep(req.keep_out, B),
         rows,
         stacks,
         fp,
         ip,
+        goals,
         points,
         trio,
         per,
@@ -706,7 +843,7 @@ def plan_compiled(planner, req, lams: np.ndarray) -> PathBatch:
         s=trio[0],
         curvature=trio[1],
         heading=trio[2],
-        goal=req.goals,
+        goal=goals,
         clear=ints[0].astype(bool),
         repaired=ints[1].astype(bool),
         min_clearance=per[0],

@@ -44,7 +44,7 @@ import numpy as np
 
 from . import accel
 from . import clearance as rules
-from .approach import choose_face, free_behind, run_in_end
+from .approach import choose_face, free_behind, robot_field, run_in_end
 from .base import ClearanceConfig, Planner, Request
 from .bezier import bernstein_like_derivatives, check_lambda
 from .field import clamp_point
@@ -200,13 +200,16 @@ def _closest(points: np.ndarray, obstacles: np.ndarray, mask: np.ndarray):
     return idx, d2[idx, np.arange(obstacles.shape[0])]
 
 
-def plan_one(cfg: BezierConfig, lam: float, start, goal, run_in: float, hint: int, obs):
-    """One robot's path as a dict of PathBatch row arrays (see :func:`_plan_reference`)."""
+def plan_one(
+    cfg: BezierConfig, lam: float, start, goal, run_in: float, hint: int, obs, keep: int = 0
+):
+    """One robot's path as a dict of PathBatch row arrays (see :func:`_plan_reference`);
+    keep: the side of the goal area it keeps out of (0: none)."""
     m, R = cfg.num_points, cfg.clearance
-    limits = cfg.field.limits
     x0, y0, th, v = (float(a) for a in start)
-    gx, gy = clamp_point(float(goal[0]), float(goal[1]), limits)
-    gth = float(goal[2])
+    gx, gy, gth, run_in, limits, box = robot_field(
+        cfg, x0, y0, float(goal[0]), float(goal[1]), float(goal[2]), run_in, keep
+    )
     G = np.array([gx, gy])
     struck_r = cfg.strike_radius
     ex, ey, length, direct = run_in_end(
@@ -348,9 +351,10 @@ def plan_one(cfg: BezierConfig, lam: float, start, goal, run_in: float, hint: in
     headings = np.concatenate([heading, np.full(run.shape[0], math.atan2(gy - ey, gx - ex))])
     seg = np.hypot(*np.diff(points, axis=0).T)
     s = np.concatenate([[0.0], np.cumsum(seg)])
-    clear, dmin, tight, blocked = rules.report(points, s, obs, need, struck, G, R, cfg.margin)
+    clear, dmin, tight, blocked = rules.report(points, s, obs, need, struck, G, R, cfg.margin, box)
     run_at = 0.0 if direct else (float(s[m - 1]) if run.shape[0] else math.inf)
     return dict(
+        goal=np.array([gx, gy, gth]),
         points=points,
         s=s,
         curvature=curvature,
@@ -373,7 +377,11 @@ def _plan_reference(cfg: BezierConfig, lams: np.ndarray, req: Request, name: str
     M = cfg.num_points + cfg.run_in_points
     N = polygon_width(cfg)
     out = empty_batch(
-        B, M, goal=req.goals, control_points=np.zeros((B, N, 2)), order=np.zeros(B, dtype=np.intp)
+        B,
+        M,
+        goal=req.goals.copy(),
+        control_points=np.zeros((B, N, 2)),
+        order=np.zeros(B, dtype=np.intp),
     )
     for b in range(B):
         row = plan_one(
@@ -384,7 +392,9 @@ def _plan_reference(cfg: BezierConfig, lams: np.ndarray, req: Request, name: str
             float(req.run_in[b]),
             int(req.faces[b]),
             req.obstacles[b],
+            int(req.keep_out[b]),
         )
+        out["goal"][b] = row["goal"]
         c = row["points"].shape[0]
         for key in ("points", "s", "heading"):
             out[key][b, :c], out[key][b, c:] = row[key], row[key][-1]
@@ -449,7 +459,7 @@ class BezierPlanner(Planner):
         return _plan_reference(self.config, lams, req, self.name)
 
 
-_REQ_FIELDS = ("starts", "goals", "obstacles", "run_in", "faces")
+_REQ_FIELDS = ("starts", "goals", "obstacles", "run_in", "faces", "keep_out")
 
 
 class BezierLikePlanner(BezierPlanner):

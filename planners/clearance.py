@@ -10,7 +10,9 @@ A path (a polyline of samples) must keep ``clearance`` R = robot radius + obstac
   checked where the path is within R of the goal: touching it there is the point;
 - samples are checked with the polyline allowance h²/4 (h the longest segment): if every
   sample is at least sqrt(r² + h²/4) from an obstacle, every point of the polyline is at
-  least r from it.
+  least r from it;
+- a field robot's path may not enter its own goal area's keep-out box (see
+  :mod:`planners.field`) once it is outside it (a robot inside leaves it first).
 
 ``clear``: no sample breaks a rule; ``tight_s``: the arc length (m) of the first sample
 that does (inf when clear); ``blocked_s``: the arc length of the first sample that breaks
@@ -68,10 +70,15 @@ def report(
     goal: np.ndarray,
     clearance: float,
     margin: float,
+    box=(0.0, math.inf, 0.0),
 ) -> tuple[bool, float, float, float]:
     """(clear, min_clearance m, tight_s m, blocked_s m) of one polyline (m, 2) with arc
-    lengths s."""
+    lengths s, which must also keep out of the keep-out ``box`` (side, front, half width)."""
+    m = points.shape[0]
+    into = entering(points, box)  # entering the box is tight and blocked at once
     if obstacles.shape[0] == 0:
+        if into < m:
+            return False, math.inf, float(s[into]), float(s[into])
         return True, math.inf, math.inf, math.inf
     h = np.hypot(*np.diff(points, axis=0).T)
     allow = 0.25 * float(h.max()) ** 2 if h.size else 0.0
@@ -82,10 +89,38 @@ def report(
     if dmin >= FAR * clearance:
         dmin = math.inf
     tight = np.flatnonzero(((d2 < need[None, :] ** 2 + allow) & mask).any(1))
-    if tight.size == 0:
+    first_tight = min(int(tight[0]) if tight.size else m, into)
+    if first_tight == m:
         return True, dmin, math.inf, math.inf
     touch = np.minimum(
         need - (NEAR_SLACK_BLOCKED - NEAR_SLACK) * (need < clearance), clearance - margin
     )
     rows = np.flatnonzero(((d2 < touch[None, :] ** 2 + allow) & mask).any(1))
-    return False, dmin, float(s[tight[0]]), float(s[rows[0]]) if rows.size else math.inf
+    first_blocked = min(int(rows[0]) if rows.size else m, into)
+    blocked = float(s[first_blocked]) if first_blocked < m else math.inf
+    return False, dmin, float(s[first_tight]), blocked
+
+
+def entering(points: np.ndarray, box) -> int:
+    """Index of the first sample inside the keep-out box after one outside it (the
+    number of samples when there is none)."""
+    side, front, half = box
+    m = points.shape[0]
+    if side == 0.0:
+        return m
+    inside = (side * points[:, 0] > front) & (np.abs(points[:, 1]) < half)
+    out = np.flatnonzero(~inside)
+    if out.size == 0:
+        return m  # it never leaves: it is leaving (the team takes it out)
+    later = np.flatnonzero(inside[out[0] :])
+    return int(out[0] + later[0]) if later.size else m
+
+
+def entering_any(paths: np.ndarray, box) -> np.ndarray:
+    """(C,) which of C polylines (C, m, 2) enter the keep-out box (see :func:`entering`)."""
+    side, front, half = box
+    if side == 0.0:
+        return np.zeros(paths.shape[0], dtype=bool)
+    inside = (side * paths[..., 0] > front) & (np.abs(paths[..., 1]) < half)
+    left = np.logical_or.accumulate(~inside, axis=1)  # has been outside by then
+    return (inside & left).any(1)

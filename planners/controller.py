@@ -199,6 +199,12 @@ def wheels_for(cfg: ControllerConfig, v: float, omega: float) -> tuple[float, fl
     return left, right
 
 
+def _per_robot(x, B: int) -> np.ndarray:
+    """x as a float64 array (B,): a scalar is repeated."""
+    a = np.asarray(x, dtype=np.float64)
+    return a if a.shape == (B,) else np.full(B, float(a)) if a.ndim == 0 else a.reshape(B)
+
+
 def _finite(x: np.ndarray) -> np.ndarray:
     """x with NaN and infinities replaced by 0 (a fast path when all is finite)."""
     return x if math.isfinite(float(x.sum())) else np.nan_to_num(x, nan=0.0, posinf=0.0, neginf=0.0)
@@ -255,14 +261,19 @@ class WheelSpeedController:
         st = stack_paths(paths)
         B = st.s.shape[0]
         poses = _finite(np.asarray(poses, dtype=np.float64).reshape(B, 3))
-        v = _finite(np.broadcast_to(np.asarray(v, dtype=np.float64), (B,)))
-        va = _finite(np.broadcast_to(np.asarray(arrival_speed, dtype=np.float64), (B,)))
+        v = _finite(_per_robot(v, B))
+        va = _finite(_per_robot(arrival_speed, B))
         va = np.clip(va, 0.0, self.max_speed)
-        w = _finite(np.broadcast_to(np.asarray(omega, dtype=np.float64), (B,)))
+        w = _finite(_per_robot(omega, B))
         if accel.enabled():
-            from .controller_kernel import command_compiled
+            from . import controller_kernel
 
-            return command_compiled(self.config, st, poses, v, w, va, float(dt))
+            fp = self.__dict__.get("_kernel_params")
+            if fp is None:  # the config is frozen: build the vector once
+                fp = self.__dict__["_kernel_params"] = controller_kernel.controller_params(
+                    self.config
+                )
+            return controller_kernel.command_compiled(fp, st, poses, v, w, va, float(dt))
         out = np.empty((B, 2))
         for b in range(B):
             out[b] = command_one(

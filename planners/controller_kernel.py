@@ -179,8 +179,9 @@ def controller_params(cfg) -> np.ndarray:
     return fp
 
 
-def command_compiled(cfg, st, poses, v, w, va, dt: float) -> np.ndarray:
-    """The kernel for stacked paths (``path.Stacked``) and sanitised measurements."""
+def command_compiled(fp, st, poses, v, w, va, dt: float) -> np.ndarray:
+    """The kernel for stacked paths (``path.Stacked``) and sanitised measurements; fp from
+    :func:`controller_params`."""
     c = np.ascontiguousarray
     B, M = st.s.shape
     count = np.full(B, M, dtype=np.int64)
@@ -188,7 +189,7 @@ def command_compiled(cfg, st, poses, v, w, va, dt: float) -> np.ndarray:
     per[0], per[1], per[2] = st.tight_s, st.blocked_s, st.run_in_s
     out = np.empty((B, 2))
     command(
-        _params(cfg),
+        fp,
         c(st.points, dtype=np.float64),
         c(st.s, dtype=np.float64),
         c(st.curvature, dtype=np.float64),
@@ -205,13 +206,3 @@ def command_compiled(cfg, st, poses, v, w, va, dt: float) -> np.ndarray:
         out,
     )
     return out
-
-
-_CACHE: dict = {}
-
-
-def _params(cfg) -> np.ndarray:
-    fp = _CACHE.get(cfg)
-    if fp is None:
-        fp = _CACHE[cfg] = controller_params(cfg)
-    return fp

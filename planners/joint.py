@@ -9,18 +9,23 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from .base import make_request
+from .base import Request, make_request
 from .path import PathBatch
 
 
 def plan_together(requests: Sequence[tuple]) -> list[PathBatch]:
     """One PathBatch per request (planner, starts (B, 4), goals (B, 3), obstacles (B, k, 2)
-    [, run_in (B,) [, faces (B,)]]), in order; requests with equal ``planner.joint_key()``
-    and k are planned in one call, with exactly the result of planning them apart."""
+    [, run_in (B,) [, faces (B,)]]) or (planner, Request) (already validated), in order;
+    requests with equal ``planner.joint_key()`` and k are planned in one call, with
+    exactly the result of planning them apart."""
     out: list[PathBatch | None] = [None] * len(requests)
     groups: dict[tuple, list[tuple[int, object, object]]] = {}
     for i, (planner, *arrays) in enumerate(requests):
-        req = make_request(*arrays)
+        req = (
+            arrays[0]
+            if len(arrays) == 1 and isinstance(arrays[0], Request)
+            else (make_request(*arrays))
+        )
         key = planner.joint_key()
         if key is None or len(req) == 0:
             out[i] = planner._plan_arrays(req)

@@ -47,15 +47,16 @@ class JollyCubicPlanner(Planner):
 
     def _plan_arrays(self, req: Request) -> PathBatch:
         cfg = self.config
-        goals, ends, lengths, faces, direct = approach.prepare(
-            req.starts, req.goals, req.obstacles, req.run_in, req.faces, cfg
+        goals, ends, lengths, faces, direct, fields = approach.prepare(
+            req.starts, req.goals, req.obstacles, req.run_in, req.faces, cfg, req.keep_out
         )
-        cub = _cubic(cfg.num_points)
-        limits = cfg.field.limits
+        m = cfg.num_points
+        cub = _cubic(m)
         fr = np.linspace(0.1, cfg.max_fraction, cfg.num_fractions)
         curves, control = [], np.empty((len(req), 4, 2))
         for b in range(len(req)):
             x0, y0, th, _ = req.starts[b]
+            limits, box = fields[b]
             e, gth = ends[b, :2], ends[b, 2]
             p0 = np.array([x0, y0])
             dist = float(np.hypot(*(e - p0)))
@@ -71,19 +72,22 @@ class JollyCubicPlanner(Planner):
                 pts[:] = p0
             length = np.hypot(*np.diff(pts, axis=1).transpose(2, 0, 1)).sum(1)
             obs = req.obstacles[b]
+            # candidates that would enter the keep-out box are never clear
+            slack = np.zeros(len(pts))
+            if box[0] != 0.0:
+                slack[rules.entering_any(pts, box)] = -1.0
             if obs.shape[0]:
                 need, struck = rules.required(p0, goals[b], obs, cfg.clearance, cfg.strike_radius)
                 d_obs = np.hypot(*(pts[:, :, None, :] - obs[None, None]).transpose(3, 0, 1, 2))
                 mask = rules.checked(pts.reshape(-1, 2), goals[b], struck, cfg.clearance)
-                slack = np.where(mask.reshape(d_obs.shape), d_obs - need, np.inf).min((1, 2))
-                ok = slack >= 0.0
-                pick = (
-                    int(np.argmin(np.where(ok, length, np.inf)))
-                    if ok.any()
-                    else int(np.argmax(slack))
-                )
-            else:
-                pick = int(np.argmin(length))
+                free = np.where(mask.reshape(d_obs.shape), d_obs - need, np.inf).min((1, 2))
+                slack = np.minimum(slack, free)
+            ok = slack >= 0.0
+            pick = (
+                int(np.argmin(np.where(ok, length, np.inf))) if ok.any() else int(np.argmax(slack))
+            )
             curves.append(pts[pick])
             control[b] = ctrl[pick]
-        return finish(curves, req, goals, ends, lengths, faces, direct, cfg, self.name, control)
+        return finish(
+            curves, req, goals, ends, lengths, faces, direct, fields, cfg, self.name, control
+        )

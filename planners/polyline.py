@@ -51,6 +51,7 @@ def finish(
     lengths: np.ndarray,
     faces: np.ndarray,
     direct: np.ndarray,
+    fields: list,
     cfg,
     planner: str,
     control: np.ndarray | None = None,
@@ -61,7 +62,6 @@ def finish(
     (B, n+1, 2): the approach curves' control points, for Bézier-family planners."""
     B = len(req)
     R = cfg.clearance
-    limits = cfg.field.limits
     rows = []
     for b in range(B):
         pts = np.asarray(approach[b], dtype=np.float64)
@@ -75,6 +75,7 @@ def finish(
         pts = np.vstack([pts, run])
         if pts.shape[0] == 1:
             pts = np.vstack([pts, pts])
+        limits, box = fields[b]
         pts[1:] = clamp(pts[1:], limits)  # the robot may stand nearer a wall than the margin
         n_run = run.shape[0]
         heading = _tangents(pts, float(goal[2]))
@@ -87,7 +88,7 @@ def finish(
         need, struck = rules.required(
             req.starts[b, :2], goal, req.obstacles[b], R, cfg.strike_radius
         )
-        report = rules.report(pts, s, req.obstacles[b], need, struck, goal, R, cfg.margin)
+        report = rules.report(pts, s, req.obstacles[b], need, struck, goal, R, cfg.margin, box)
         run_at = float(s[-n_run - 1]) if n_run else math.inf
         if direct[b]:
             run_at = 0.0

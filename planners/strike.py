@@ -99,19 +99,26 @@ def roll(
 
 def face_normal(aim: float, vx: float, vy: float, speed: float, e: float, limit: float) -> float:
     """Direction (rad) of the face normal that sends a ball moving at (vx, vy) off along
-    ``aim`` when the face moves along its normal at ``speed`` (m/s)."""
-    phi = aim
+    ``aim`` when the face moves along its normal at ``speed`` (m/s): the root ψ = φ - aim
+    of cross(v + (1 + e)(V - v·n) n, a) = 0, by Newton's method from ψ = 0, within
+    ±limit."""
     if vx == 0.0 and vy == 0.0:
-        return phi
-    for _ in range(30):  # a fixed point: the correction is small beside the strike speed
-        c, s = math.cos(phi), math.sin(phi)
-        vn, vt = vx * c + vy * s, -vx * s + vy * c
-        push = (1.0 + e) * speed - e * vn  # normal speed after the impact
-        new = aim + max(-limit, min(limit, -math.atan2(vt, max(push, 1e-6))))
-        if abs(new - phi) < 1e-6:
-            return new
-        phi = new
-    return phi
+        return aim
+    ca, sa = math.cos(aim), math.sin(aim)
+    va, vt = vx * ca + vy * sa, -vx * sa + vy * ca  # the ball along and across the aim
+    k, psi = 1.0 + e, 0.0
+    for _ in range(8):
+        c, s = math.cos(psi), math.sin(psi)
+        vn = va * c + vt * s  # the ball's speed along the face normal
+        f = vt + k * (speed - vn) * s  # the ball across the aim after the impact
+        df = k * ((speed - vn) * c - (vt * c - va * s) * s)
+        if df == 0.0:
+            break
+        step = f / df
+        psi = max(-limit, min(limit, psi - step))
+        if abs(step) < 1e-7:
+            break
+    return aim + psi
 
 
 def strike_goal(start, ball, aim, cfg: StrikeConfig | None = None):
@@ -126,7 +133,7 @@ def strike_goal(start, ball, aim, cfg: StrikeConfig | None = None):
     rolling = bvx * bvx + bvy * bvy > 1e-6  # a ball slower than 1 mm/s is at rest
     if not rolling:
         bvx = bvy = 0.0
-    for _ in range(3 if rolling else 1):  # meet the ball where it will be then
+    for _ in range(2 if rolling else 1):  # meet the ball where it will be then
         px, py, vx, vy = roll(
             (bx, by, bvx, bvy),
             t,

@@ -133,8 +133,8 @@ class UnivectorPlanner(Planner):
 
     def _plan_arrays(self, req: Request) -> PathBatch:
         cfg = self.config
-        kept, ends, lengths, faces, direct = approach.prepare(
-            req.starts, req.goals, req.obstacles, req.run_in, req.faces, cfg
+        kept, ends, lengths, faces, direct, fields = approach.prepare(
+            req.starts, req.goals, req.obstacles, req.run_in, req.faces, cfg, req.keep_out
         )
         starts, goals, obs = req.starts, ends, req.obstacles
         B = starts.shape[0]
@@ -171,7 +171,7 @@ class UnivectorPlanner(Planner):
             pts[:, i + 1] = x
             count += active
         lines = resample(pts, count, goals, cfg.num_points)
-        return finish(lines, req, kept, ends, lengths, faces, direct, cfg, self.name)
+        return finish(lines, req, kept, ends, lengths, faces, direct, fields, cfg, self.name)
 
 
 # Every STALL_WINDOW steps, a path that moved less than STALL_FRACTION of the length it

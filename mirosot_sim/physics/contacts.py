@@ -2,10 +2,13 @@
 
 Robot-robot and robot-ball contacts are recorded as they begin and end (pymunk calls
 ``begin`` and ``separate`` once per contact, at the substep they happen, so a touch
-shorter than a control frame is not missed) and robot-robot impulses are summed in
-``post_solve``. Shapes carry an ``entity`` attribute: the robot's index (blue first), or
-:data:`BALL`. The log and the callbacks are plain picklable objects, so a pickled space
-(``World.copy``) keeps them and each copy logs on its own.
+shorter than a control frame is not missed). Robot-robot impulses are read once a frame
+for all contacts at once (``pymunk.batch``): the impulse of the frame's last substep,
+times the substeps. (A Python ``post_solve`` callback, called every substep for every
+contact, cost a pushing match more than its whole physics.) Shapes carry an ``entity``
+attribute: the robot's index (blue first), or :data:`BALL`. The log and the callbacks
+are plain picklable objects, so a pickled space (``World.copy``) keeps them and each
+copy logs on its own.
 """
 
 from __future__ import annotations
@@ -50,7 +53,7 @@ class Contacts:
 
     begins: tuple[tuple[int, int, float], ...] = ()
     ends: tuple[tuple[int, int, float], ...] = ()
-    impulse: dict[tuple[int, int], float] | None = None
+    impulse: dict[tuple[int, int], float] | None = None  # N·s, estimated (see the module)
     touching: frozenset[tuple[int, int]] = frozenset()
 
     def ball_touches(self) -> list[int]:
@@ -75,10 +78,40 @@ def robot_separate(arbiter, space, log: ContactLog) -> None:
     log.ends.append((*pair, log.t))
 
 
-def robot_post_solve(arbiter, space, log: ContactLog) -> None:
-    pair = _pair(arbiter)
-    j = arbiter.total_impulse
-    log.impulse[pair] = log.impulse.get(pair, 0.0) + (j.x * j.x + j.y * j.y) ** 0.5
+class ImpulseReader:
+    """Reads every robot-robot contact's impulse in one batched call (per frame)."""
+
+    def __init__(self, space, robot_ids: list[int]) -> None:
+        import pymunk.batch as pb
+
+        F = pb.ArbiterFields
+        self._pb, self._space, self._buf = pb, space, pb.Buffer()
+        self._fields = F.BODY_A_ID | F.BODY_B_ID | F.TOTAL_IMPULSE
+        layout = pb.get_arbiter_layout(self._fields)
+        self._ia, self._ib = layout[F.BODY_A_ID][0], layout[F.BODY_B_ID][0]
+        self._jx = layout[F.TOTAL_IMPULSE][0]
+        self._int_stride, self._float_stride = layout.int_stride, layout.float_stride
+        self._index = {body: i for i, body in enumerate(robot_ids)}
+
+    def add(self, log: ContactLog, scale: float) -> None:
+        """Add each touching robot pair's impulse (N·s), times ``scale``, to the log."""
+        if not log.touching:
+            return
+        buf = self._buf
+        buf.clear()
+        self._pb.get_space_arbiters(self._space, self._fields, buf)
+        ints = memoryview(buf.int_buf()).cast("Q")
+        floats = memoryview(buf.float_buf()).cast("d")
+        index = self._index
+        for k in range(len(ints) // self._int_stride):
+            a = index.get(ints[k * self._int_stride + self._ia])
+            b = index.get(ints[k * self._int_stride + self._ib])
+            if a is None or b is None:
+                continue
+            jx = floats[k * self._float_stride + self._jx]
+            jy = floats[k * self._float_stride + self._jx + 1]
+            pair = (a, b) if a < b else (b, a)
+            log.impulse[pair] = log.impulse.get(pair, 0.0) + scale * (jx * jx + jy * jy) ** 0.5
 
 
 def ball_begin(arbiter, space, log: ContactLog) -> None:
@@ -95,7 +128,6 @@ def install(space, log: ContactLog, ball_type: int, robot_type: int) -> None:
         robot_type,
         robot_type,
         begin=robot_begin,
-        post_solve=robot_post_solve,
         separate=robot_separate,
         data=log,
     )

@@ -191,6 +191,7 @@ class World:
         self._cs = np.zeros((n, 2))
         self._gain, self._limit = motor_gain(self.robot, self.dt)
         self._log = contact_log.log_of(self.space, ROBOT)
+        self._impulses = contact_log.ImpulseReader(self.space, [b.id for b in self._robots])
         self.contacts = contact_log.Contacts()
         if self.compiled:
             self._warm_up()
@@ -355,6 +356,7 @@ class World:
         self._log.clear()
         for _ in range(int(frames)):
             self._substeps(self.substeps)
+            self._impulses.add(self._log, float(self.substeps))
             self.frame += 1
         self._state = None
         self.t = self.frame * self.control_dt

@@ -8,6 +8,7 @@ cost would be most of a frame's budget.
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 
@@ -63,12 +64,16 @@ def wall_normal(x: float, y: float, pitch: Pitch) -> tuple[float, float, float]:
 def strike_aim(x: float, y: float, attack: int, pitch: Pitch, strike: StrikeConfig):
     """The point to strike a ball at (x, y) towards: a point of the goal mouth when the
     strike fits the pitch, else a metre along :func:`strike_direction`."""
-    th = strike_direction(x, y, attack, pitch, strike)
-    g = 0.6 * pitch.goal_half_width
-    gx, gy = attack * pitch.half_length, min(max(y, -g), g)
-    if abs(math.remainder(th - math.atan2(gy - y, gx - x), 2 * math.pi)) < 1e-9:
-        return gx, gy
+    th, at_goal = _direction(x, y, attack, pitch, strike)
+    if at_goal:
+        g = 0.6 * pitch.goal_half_width
+        return attack * pitch.half_length, min(max(y, -g), g)
     return x + math.cos(th), y + math.sin(th)
+
+
+@lru_cache(maxsize=8)
+def _limits(pitch: Pitch) -> tuple[float, float, float, float, float]:
+    return Field(pitch.half_length, pitch.half_width, pitch.corner, FIELD_MARGIN).limits
 
 
 # A face may meet the ball this far (m) off its centre line and still push it square.
@@ -78,7 +83,11 @@ FACE_OFFSET = 0.03
 def strike_fits(x: float, y: float, th: float, pitch: Pitch, strike: StrikeConfig) -> bool:
     """Whether a robot can strike a ball at (x, y) along th: its contact pose lies on the
     field (or within FACE_OFFSET of it, met off-centre), and so does its whole run-in."""
-    limits = Field(pitch.half_length, pitch.half_width, pitch.corner, FIELD_MARGIN).limits
+    limits = _limits(pitch)
+    xl, yl, cut = limits[:3]
+    room = strike.contact_distance + strike.run_in + FACE_OFFSET
+    if abs(x) + room <= xl and abs(y) + room <= yl and abs(x) + abs(y) + 1.5 * room <= cut:
+        return True  # far from every wall: any direction fits
     ux, uy = math.cos(th), math.sin(th)
     cx, cy = x - strike.contact_distance * ux, y - strike.contact_distance * uy
     kx, ky = clamp_point(cx, cy, limits)
@@ -93,10 +102,15 @@ def strike_direction(x: float, y: float, attack: int, pitch: Pitch, strike: Stri
     at the goal mouth where that strike fits the pitch (:func:`strike_fits`), else the
     nearest direction towards it that does, turning to along the nearest wall (towards
     the attacked goal, a robot cannot get behind a ball pinned to the wall)."""
+    return _direction(x, y, attack, pitch, strike)[0]
+
+
+def _direction(x, y, attack, pitch, strike) -> tuple[float, bool]:
+    """(strike_direction, whether it is the one towards the goal mouth)."""
     g = 0.6 * pitch.goal_half_width
     to_goal = math.atan2(min(max(y, -g), g) - y, attack * pitch.half_length - x)
     if strike_fits(x, y, to_goal, pitch, strike):
-        return to_goal
+        return to_goal, True
     _, nx, ny = wall_normal(x, y, pitch)
     ax, ay = -ny, nx  # along the wall, towards the goal
     if ax * math.cos(to_goal) + ay * math.sin(to_goal) < 0:
@@ -106,8 +120,8 @@ def strike_direction(x: float, y: float, attack: int, pitch: Pitch, strike: Stri
     for k in range(1, STEPS + 1):
         th = to_goal + turn * k / STEPS
         if strike_fits(x, y, th, pitch, strike):
-            return th
-    return along
+            return th, False
+    return along, False
 
 
 STEPS = 12  # directions tried between the goal and the wall

@@ -15,6 +15,7 @@ from mirosot_sim.team.roles import Role, RoleKeeper, time_to_ball
 from mirosot_sim.team.striking import FIELD_MARGIN
 from mirosot_sim.team.tactics import Tactics
 from planners import StrikeConfig, WheelSpeedController, get_planner, list_planners, plan_together
+from planners.base import Request
 
 
 @dataclass
@@ -111,7 +112,6 @@ class Team:
         self.turn_rate = 2 * robot.max_speed / robot.axle_length
         self.clock = PlannerClock()
         self.last: TeamPlan | None = None
-        self._area_posts = self._goal_area_posts(pitch) if n > 1 else None
         self._stalled = [0] * n  # frames each robot has been blocked short of its target
         self._backing = [0] * n  # frames left of backing off
         self._back_to: dict[int, tuple[float, float, float]] = {}  # where each backs off to
@@ -156,18 +156,6 @@ class Team:
             goals[i] = self._back_to[i]
             arrive[i] = 0.0
             run_in[i] = 0.0
-
-    def _goal_area_posts(self, pitch: Pitch) -> dict[int, np.ndarray]:
-        """Per side, (n, 3, 2) virtual obstacles filling the own goal area, for each robot."""
-        x = pitch.half_length - pitch.goal_area_depth / 2
-        w = pitch.goal_area_half_width / 2
-        out = {}
-        for side in (-1, 1):
-            posts = np.array([[side * x, -w], [side * x, 0.0], [side * x, w]])
-            per = np.broadcast_to(posts, (self.n, 3, 2)).copy()
-            per[0] += [side * 100.0, 0.0]  # the keeper's own area is open to it
-            out[side] = per
-        return out
 
     def _others(self, total: int) -> np.ndarray:
         """(n, total - 1) indices of every robot but robot i, for each own robot i."""
@@ -221,22 +209,26 @@ class Team:
         ).reshape(n, 4)
         # every other robot and the ball (a strike's run-in may touch the ball it strikes)
         everyone = np.concatenate([own[:, :2], others[:, :2]])
-        obstacles = everyone[self._others(len(everyone))]  # (n, N-1, 2): all but oneself
-        obstacles = np.concatenate([obstacles, np.broadcast_to(ball[:2], (n, 1, 2))], axis=1)
-        if self._area_posts is not None:
-            # field robots steer round their own goal area (a second robot in it is a
-            # penalty); the keeper is given the same posts far off the pitch
-            posts = self._area_posts[side]
-            obstacles = np.concatenate([obstacles, posts], axis=1)
+        robots = len(everyone)
+        obstacles = np.empty((n, robots, 2))
+        obstacles[:, : robots - 1] = everyone[self._others(robots)]  # all robots but oneself
+        obstacles[:, robots - 1] = ball[:2]
+        # field robots keep out of their own goal area (a second robot in it is a penalty
+        # kick); the keeper may go in
+        keep = np.where(np.array(roles) == Role.GOALKEEPER, 0, side) if n > 1 else np.zeros(n)
+        keep = keep.astype(np.intp)
         faces = self._faces
         requests = []
         for planner, idx in self._groups.values():
+            # the team's own arrays are well formed: no validation on the way
             if len(idx) == n:  # one planner for the whole team: no gathers
-                requests.append((planner, None, starts, goals, obstacles, run_in, faces))
+                req = Request(starts, goals, obstacles, run_in, faces.copy(), keep)
+                requests.append((planner, None, req))
             else:
-                requests.append(
-                    (planner, idx, starts[idx], goals[idx], obstacles[idx], run_in[idx], faces[idx])
+                req = Request(
+                    starts[idx], goals[idx], obstacles[idx], run_in[idx], faces[idx], keep[idx]
                 )
+                requests.append((planner, idx, req))
         plan = TeamPlan(
             roles=roles,
             goals=goals,

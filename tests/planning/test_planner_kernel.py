@@ -21,7 +21,10 @@ pytestmark = pytest.mark.skipif(
 )
 
 FIELD = dict(field_half_length=1.1, field_half_width=0.9, field_corner=0.07)
+AREA = {**FIELD, "field_goal_area_depth": 0.15, "field_goal_area_half_width": 0.25}
 CONFIGS = [
+    ("bezier_like", AREA),
+    ("bezier", {**AREA, "keep_out_margin": 0.0}),
     ("bezier", {}),
     ("bezier_like", {}),
     ("bezier_like", FIELD),
@@ -36,12 +39,17 @@ CONFIGS = [
 
 def awkward_scenes(rng):
     """Random scenes plus the corners of the algorithm, as (starts, goals, obstacles,
-    run-ins, face hints)."""
-    for _ in range(30):
+    run-ins, face hints, keep-out sides)."""
+    for i in range(30):
         s, g, o = random_scene(rng, 10, 9)
         s[:4, 3] = 0.0  # some at rest
         run = np.where(rng.random(10) < 0.5, rng.uniform(0.05, 0.3, 10), 0.0)
-        yield s, g, o, run, rng.integers(-1, 2, 10)
+        keep = rng.integers(-1, 2, 10)
+        if i % 3 == 0:  # starts and goals round the goal areas: in, out, across
+            s[:4, 0] = np.sign(s[:4, 0]) * rng.uniform(0.7, 1.05, 4)
+            g[4:7, 0] = np.sign(g[4:7, 0]) * rng.uniform(0.8, 1.05, 3)
+            keep[:7] = np.where(rng.random(7) < 0.8, np.sign(s[:7, 0]), -np.sign(s[:7, 0]))
+        yield s, g, o, run, rng.integers(-1, 2, 10), keep
     s, g, o = random_scene(rng, 10, 9)
     g[:3, :2] = s[:3, :2]  # start == goal
     o[3, 0] = g[3, :2] + [0.03, 0.0]  # an obstacle on the goal
@@ -55,7 +63,7 @@ def awkward_scenes(rng):
     s[8, :2], s[8, 2] = g[8, :2] - 0.08 * u, g[8, 2]  # row 8 stands in its run-in's funnel
     run = np.full(10, 0.15)
     for cut in (9, 1, 0):  # all, a single obstacle, none
-        yield s, g, o[:, :cut], run, np.zeros(10, dtype=int)
+        yield s, g, o[:, :cut], run, np.zeros(10, dtype=int), np.sign(s[:, 0]).astype(int)
 
 
 def assert_same(ref, fast, note):
@@ -63,11 +71,22 @@ def assert_same(ref, fast, note):
         np.testing.assert_array_equal(
             getattr(fast, field), getattr(ref, field), err_msg=note + field
         )
-    for field in ("points", "s", "heading", "min_clearance", "tight_s", "blocked_s", "run_in_s"):
+    for field in (
+        "goal",
+        "points",
+        "s",
+        "min_clearance",
+        "tight_s",
+        "blocked_s",
+        "run_in_s",
+    ):
         a, b = getattr(ref, field), getattr(fast, field)
         np.testing.assert_array_equal(np.isfinite(a), np.isfinite(b), err_msg=note + field)
         ok = np.isfinite(a)
         np.testing.assert_allclose(b[ok], a[ok], rtol=0, atol=1e-6, err_msg=note + field)
+    # headings of π and -π are one heading (rounding picks the side of atan2's cut)
+    turn = np.angle(np.exp(1j * (fast.heading - ref.heading)))
+    assert np.abs(turn).max() < 1e-6, note + "heading"
     scale = np.maximum(1.0, np.abs(ref.curvature))
     assert np.all(np.abs(fast.curvature - ref.curvature) / scale < 1e-5), note + "curvature"
     for b in range(len(ref)):
@@ -80,25 +99,27 @@ def assert_same(ref, fast, note):
 def test_compiled_planner_matches_the_numpy_reference(name, params):
     p = get_planner(name, **params)
     rng = np.random.default_rng(len(name) + len(params))
-    for i, (s, g, o, run, faces) in enumerate(awkward_scenes(rng)):
+    for i, (s, g, o, run, faces, keep) in enumerate(awkward_scenes(rng)):
         with accel.forced(False):
-            ref = p.plan_batch(s, g, o, run_in=run, faces=faces)
+            ref = p.plan_batch(s, g, o, run_in=run, faces=faces, keep_out=keep)
         with accel.forced(True):
-            fast = p.plan_batch(s, g, o, run_in=run, faces=faces)
+            fast = p.plan_batch(s, g, o, run_in=run, faces=faces, keep_out=keep)
         assert_same(ref, fast, f"{name} {params} scene {i}: ")
 
 
 def test_the_sweep_exercises_the_repair_the_run_in_and_both_faces():
-    p = get_planner("bezier_like", **FIELD)
-    repaired = inserted = direct = backwards = 0
-    for s, g, o, run, faces in awkward_scenes(np.random.default_rng(0)):
+    p = get_planner("bezier_like", **AREA)
+    repaired = inserted = direct = backwards = moved = 0
+    for s, g, o, run, faces, keep in awkward_scenes(np.random.default_rng(0)):
         with accel.forced(True):
-            b = p.plan_batch(s, g, o, run_in=run, faces=faces)
+            b = p.plan_batch(s, g, o, run_in=run, faces=faces, keep_out=keep)
         repaired += int(b.repaired.sum())
         inserted += int((b.order > 3).sum())  # obstacle points in the polygon
         direct += int((b.run_in_s == 0.0).sum())
         backwards += int((b.face < 0).sum())
+        moved += int((np.abs(b.goal[:, 0] - np.clip(g[:, 0], -1.055, 1.055)) > 1e-9).sum())
     assert repaired > 20 and inserted > 20 and direct >= 1 and backwards > 20
+    assert moved >= 5  # goals taken out of a keep-out box
 
 
 def test_compiled_joint_planning_with_per_robot_lambda_matches_the_reference():

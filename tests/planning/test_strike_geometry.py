@@ -55,7 +55,7 @@ LIM = Field(1.1, 0.9, 0.07, 0.045).limits
 def test_the_field_clamp_keeps_points_inside_the_walls_and_corners():
     pts = np.array([[2.0, 0.0], [1.09, 0.89], [0.0, 0.0], [-5.0, -5.0]])
     out = clamp(pts, LIM)
-    xl, yl, cut = LIM
+    xl, yl, cut = LIM[:3]
     assert (np.abs(out[:, 0]) <= xl + 1e-12).all() and (np.abs(out[:, 1]) <= yl + 1e-12).all()
     assert (np.abs(out).sum(1) <= cut + 1e-12).all()
     np.testing.assert_array_equal(out[2], [0.0, 0.0])  # inside: unchanged
@@ -127,7 +127,7 @@ def test_a_touching_obstacle_may_not_come_closer_and_the_ball_at_the_goal_is_not
 def test_every_planner_keeps_its_paths_on_the_field(name):
     rng = np.random.default_rng(4)
     p = get_planner(name, field_half_length=1.1, field_half_width=0.9, field_corner=0.07)
-    xl, yl, cut = p.config.field.limits
+    xl, yl, cut = p.config.field.limits[:3]
     for _ in range(20):
         starts = np.c_[
             rng.uniform(-1.0, 1.0, (10, 1)),
