@@ -7,22 +7,23 @@ import math
 import numpy as np
 
 
-def _floats(value, name: str, size: int) -> tuple[float, ...]:
+def _row(value, name: str, size: int) -> np.ndarray:
+    """``value`` as a (1, size) float64 copy of its own (the caller may change theirs)."""
     try:
-        arr = np.asarray(value, dtype=np.float64).reshape(-1)
+        arr = np.array(value, dtype=np.float64).reshape(1, -1)
     except (TypeError, ValueError) as exc:
         raise ValueError(f"{name} must be {size} numbers, got {value!r}") from exc
-    if arr.shape[0] != size:
+    if arr.shape[1] != size:
         raise ValueError(f"{name} must have {size} values, got {value!r}")
-    out = tuple(float(x) for x in arr)
-    if not all(math.isfinite(x) for x in out):
+    if not np.isfinite(arr).all():
         raise ValueError(f"{name} must be finite, got {value!r}")
-    return out
+    return arr
 
 
-def start_goal(start, goal) -> tuple[tuple[float, ...], tuple[float, ...]]:
-    """start = (x, y, theta, v) in m, rad, m/s; goal = (x, y, theta)."""
-    return _floats(start, "start (x, y, theta, v)", 4), _floats(goal, "goal (x, y, theta)", 3)
+def start_goal(start, goal) -> tuple[np.ndarray, np.ndarray]:
+    """start = (x, y, theta, v) in m, rad, m/s; goal = (x, y, theta): as (1, 4) and (1, 3)
+    rows."""
+    return _row(start, "start (x, y, theta, v)", 4), _row(goal, "goal (x, y, theta)", 3)
 
 
 def obstacles(obs, batch: int | None = None) -> np.ndarray:
@@ -47,6 +48,21 @@ def obstacles(obs, batch: int | None = None) -> np.ndarray:
     return arr
 
 
+def balls(value, batch: int) -> np.ndarray:
+    """Ball centres (B, 2) m from (2,) (the same for every robot) or (B, 2), finite."""
+    try:
+        arr = np.array(value, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"ball must be (x, y) numbers, got {value!r}") from exc
+    if arr.shape == (2,):
+        arr = np.broadcast_to(arr, (batch, 2))
+    if arr.shape != (batch, 2):
+        raise ValueError(f"ball must be (x, y) or have shape (B={batch}, 2), got {arr.shape}")
+    if not np.isfinite(arr).all():
+        raise ValueError(f"ball must be finite, got {arr.tolist()}")
+    return arr
+
+
 def batch_arrays(starts, goals) -> tuple[np.ndarray, np.ndarray]:
     s = np.asarray(starts, dtype=np.float64)
     g = np.asarray(goals, dtype=np.float64)
@@ -66,7 +82,7 @@ def run_in(value, batch: int) -> np.ndarray:
     if isinstance(value, int | float):
         if not (math.isfinite(value) and value >= 0):
             raise ValueError(f"run_in must be finite and >= 0 (m), got {value!r}")
-        return np.full(batch, float(value))
+        return np.array([float(value)]) if batch == 1 else np.full(batch, float(value))
     arr = np.asarray(value, dtype=np.float64)
     if arr.ndim == 0:
         arr = np.full(batch, float(arr))
@@ -77,12 +93,15 @@ def run_in(value, batch: int) -> np.ndarray:
     return arr
 
 
+_SCALAR_FACES = {v: np.array([v], dtype=np.intp) for v in (-1, 0, 1)}
+
+
 def faces(value, batch: int, name: str = "faces") -> np.ndarray:
     """Face hints (or keep-out sides) (B,) in {-1, 0, +1}: None (0), a scalar or (B,)."""
     if value is None:
         return np.zeros(batch, dtype=np.intp)
     if isinstance(value, int) and value in (-1, 0, 1):
-        return np.full(batch, value, dtype=np.intp)
+        return _SCALAR_FACES[value].copy() if batch == 1 else np.full(batch, value, dtype=np.intp)
     arr = np.asarray(value)
     if arr.ndim == 0:
         arr = np.full(batch, arr)

@@ -44,10 +44,8 @@ class APFPlanner(Planner):
 
     def _plan_arrays(self, req: Request) -> PathBatch:
         cfg = self.config
-        kept, ends, lengths, faces, direct, fields = approach.prepare(
-            req.starts, req.goals, req.obstacles, req.run_in, req.faces, cfg, req.keep_out
-        )
-        starts, goals, obs = req.starts, ends, req.obstacles
+        prep = approach.prepare(req, cfg)
+        starts, goals, obs = req.starts, prep.ends, req.obstacles
         B, k = starts.shape[0], obs.shape[1]
         h = cfg.step
         x = starts[:, 0] + 1j * starts[:, 1]
@@ -93,4 +91,4 @@ class APFPlanner(Planner):
             pts[:, i + 1] = x
             count += active
         lines = resample(pts, count, goals, cfg.num_points)
-        return finish(lines, req, kept, ends, lengths, faces, direct, fields, cfg, self.name)
+        return finish(lines, req, prep, cfg, self.name)

@@ -23,6 +23,7 @@ it along the line before it drives on.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
@@ -79,15 +80,16 @@ def free_behind(
     length: float,
     obstacles: np.ndarray,
     clearance: float,
-    struck: float,
+    struck: np.ndarray | None = None,
 ) -> float:
     """How much of a run-in of ``length`` m behind (gx, gy) keeps ``clearance`` from every
-    obstacle but those within ``struck`` of the goal (the run-in is shortened, not bent)."""
+    obstacle but those it may touch at its goal (``struck``, see :func:`touchable`; the
+    run-in is shortened, not bent)."""
     ux, uy = math.cos(gth), math.sin(gth)
     for j in range(obstacles.shape[0]):
-        rx, ry = obstacles[j, 0] - gx, obstacles[j, 1] - gy
-        if rx * rx + ry * ry < struck * struck:
+        if struck is not None and struck[j]:
             continue
+        rx, ry = obstacles[j, 0] - gx, obstacles[j, 1] - gy
         back = -(rx * ux + ry * uy)  # how far behind the goal it stands
         lat = rx * uy - ry * ux
         if abs(lat) >= clearance:
@@ -110,7 +112,7 @@ def run_in_end(
     limits: tuple = (math.inf, math.inf, math.inf, 0.0, 0.0, math.inf),
     obstacles: np.ndarray | None = None,
     clearance: float = 0.0,
-    struck: float = 0.0,
+    struck: np.ndarray | None = None,
 ) -> tuple[float, float, float, bool]:
     """(E x, E y, run-in length used, direct) for a robot at (x0, y0) heading θ moving at
     v m/s; direct: the robot is in the funnel and approaches E in a straight segment. The
@@ -146,13 +148,11 @@ def choose_face(
     hysteresis: float,
     speed_cost: float,
     allow_reverse: bool,
-    gx: float = 0.0,
-    gy: float = 0.0,
-    struck: float = 0.0,
+    struck: np.ndarray | None = None,
 ) -> int:
     """+1 or -1: the face to drive on from (x0, y0) heading θ at forward speed v (m/s)
-    towards E = (ex, ey) (goal heading gth when E is where the robot stands). Obstacles
-    within ``struck`` of the goal (gx, gy) are what a strike touches: they block no face."""
+    towards E = (ex, ey) (goal heading gth when E is where the robot stands). What it may
+    touch at its goal (``struck``, see :func:`touchable`) blocks no face."""
     if not allow_reverse:
         return 1
     # the way to go: towards E, turning to the goal heading as E comes near (the direction
@@ -171,7 +171,7 @@ def choose_face(
             cost += hysteresis
         c, s = math.cos(heading), math.sin(heading)
         for j in range(obstacles.shape[0]):
-            if math.hypot(obstacles[j, 0] - gx, obstacles[j, 1] - gy) < struck:
+            if struck is not None and struck[j]:
                 continue
             ox, oy = obstacles[j, 0] - x0, obstacles[j, 1] - y0
             d = math.hypot(ox, oy)
@@ -226,19 +226,43 @@ def robot_field(cfg, x0, y0, gx, gy, gth, run_in, keep):
     return wx, wy, math.atan2(gy - wy, gx - wx), 0.0, plane, box
 
 
-def prepare(
-    starts: np.ndarray,
-    goals: np.ndarray,
-    obstacles: np.ndarray,
-    run_in: np.ndarray,
-    hints: np.ndarray,
-    cfg,
-    keep_out: np.ndarray | None = None,
-):
-    """Goals kept on the field (B, 3), approach ends E (B, 3) [x, y, θg], run-in lengths
-    used (B,), faces (B,), direct approaches (B,) and each robot's (limits, box), robot by
-    robot (the field planners' front end)."""
+class Prepared(NamedTuple):
+    """What :func:`prepare` decides per robot, (B, ...) each."""
+
+    goals: np.ndarray  # (B, 3) the goals kept on the field and out of the keep-out box
+    ends: np.ndarray  # (B, 3) approach ends E [x, y, θg]
+    lengths: np.ndarray  # (B,) run-in lengths used (m)
+    faces: np.ndarray  # (B,) ±1
+    direct: np.ndarray  # (B,) in the run-in's funnel: straight onto the line
+    fields: list  # B (limits, box) pairs
+    struck: list  # B (k,) masks: what each may touch at its goal (:func:`touchable`)
+
+
+def touchable(obstacles: np.ndarray, gx: float, gy: float, touch: int, radius: float, reach: float):
+    """(k,) which obstacles a robot may touch at its goal (gx, gy), of the last ``touch``:
+    the ball it plays (the last) if centred within ``radius`` of the goal, and the robots
+    contesting it (before the ball) if within ``reach`` (what it pushes to get there)."""
+    k = obstacles.shape[0]
+    out = np.zeros(k, dtype=bool)
+    for j in range(max(k - touch, 0), k):
+        r = radius if j == k - 1 else reach
+        out[j] = math.hypot(obstacles[j, 0] - gx, obstacles[j, 1] - gy) < r
+    return out
+
+
+def prepare(req, cfg) -> Prepared:
+    """The field planners' front end, robot by robot: goals, approach ends, run-ins,
+    faces and fields of a validated request."""
+    starts, goals, obstacles, run_in, hints = (
+        req.starts,
+        req.goals,
+        req.obstacles,
+        req.run_in,
+        req.faces,
+    )
+    keep_out, touch = req.keep_out, req.touch
     B = starts.shape[0]
+    struck = []
     ends, lengths, faces = np.empty((B, 3)), np.empty(B), np.empty(B, dtype=np.intp)
     direct = np.zeros(B, dtype=bool)
     kept = np.array(goals, dtype=np.float64)
@@ -252,7 +276,9 @@ def prepare(
         )
         fields.append((limits, box))
         kept[b] = gx, gy, gth
-        struck = cfg.strike_radius
+        struck.append(
+            touchable(obstacles[b], gx, gy, int(touch[b]), cfg.strike_radius, cfg.clearance)
+        )
         ex, ey, lengths[b], direct[b] = run_in_end(
             x0,
             y0,
@@ -265,7 +291,7 @@ def prepare(
             limits,
             obstacles[b],
             cfg.clearance,
-            struck,
+            struck[b],
         )
         ends[b] = ex, ey, gth
         faces[b] = choose_face(
@@ -282,8 +308,6 @@ def prepare(
             cfg.face_hysteresis,
             cfg.face_speed_cost,
             allow,
-            gx,
-            gy,
-            struck,
+            struck[b],
         )
-    return kept, ends, lengths, faces, direct, fields
+    return Prepared(kept, ends, lengths, faces, direct, fields, struck)

@@ -120,7 +120,9 @@ def make_config(cls: type, params: dict[str, Any], planner: str):
 class Request:
     """A validated batch: starts (B, 4), goals (B, 3), obstacles (B, k, 2) float64; run_in
     (B,) m >= 0; faces (B,) hints in {-1, 0, +1} (0: none); keep_out (B,) the side (±1)
-    of the goal area each robot keeps out of (0: none)."""
+    of the goal area each robot keeps out of (0: none); touch (B,) int: how many of the
+    last obstacles the robot may touch at its goal (the ball it plays, given after the
+    robots, and any robot the caller lets it contest the ball with), 0: none."""
 
     starts: np.ndarray
     goals: np.ndarray
@@ -128,20 +130,30 @@ class Request:
     run_in: np.ndarray
     faces: np.ndarray
     keep_out: np.ndarray | None = None
+    touch: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         if self.keep_out is None:
             object.__setattr__(self, "keep_out", np.zeros(len(self), dtype=np.intp))
+        if self.touch is None:
+            object.__setattr__(self, "touch", np.zeros(len(self), dtype=np.intp))
 
     def __len__(self) -> int:
         return self.starts.shape[0]
 
 
-def make_request(starts, goals, obstacles=None, run_in=None, faces=None, keep_out=None) -> Request:
-    """Validate and normalise a batch (errors name the bad value)."""
+def make_request(
+    starts, goals, obstacles=None, run_in=None, faces=None, keep_out=None, balls=None
+) -> Request:
+    """Validate and normalise a batch (errors name the bad value); ``balls`` (B, 2) or
+    (2,): the ball each robot plays, added after its obstacles."""
     s, g = _validate.batch_arrays(starts, goals)
     B = s.shape[0]
     obs = _validate.obstacles(obstacles, batch=B)
+    flag = np.zeros(B, dtype=np.intp)
+    if balls is not None:
+        obs = np.concatenate([obs, _validate.balls(balls, B)[:, None, :]], axis=1)
+        flag[:] = 1
     return Request(
         s,
         g,
@@ -149,7 +161,13 @@ def make_request(starts, goals, obstacles=None, run_in=None, faces=None, keep_ou
         _validate.run_in(run_in, B),
         _validate.faces(faces, B),
         _validate.faces(keep_out, B, "keep_out"),
+        flag,
     )
+
+
+_NO_BALL, _BALL = np.zeros(1, dtype=np.intp), np.ones(1, dtype=np.intp)
+for _flag in (_NO_BALL, _BALL):
+    _flag.setflags(write=False)
 
 
 class Planner(ABC):
@@ -179,27 +197,44 @@ class Planner(ABC):
         raise NotImplementedError(f"{cls.__name__} does not plan jointly")
 
     def plan(
-        self, start, goal, obstacles=None, *, run_in: float = 0.0, face: int = 0, keep_out: int = 0
+        self,
+        start,
+        goal,
+        obstacles=None,
+        *,
+        ball=None,
+        run_in: float = 0.0,
+        face: int = 0,
+        keep_out: int = 0,
     ) -> Path:
-        """One path: start (x, y, θ, v), goal (x, y, θg), obstacles (k, 2); run_in m of
-        straight approach on the goal heading; face: the face driven last (for hysteresis:
-        pass the previous path's ``face``), 0 for none; keep_out: the side (±1) of the goal
-        area to keep out of (0: none)."""
+        """One path: start (x, y, θ, v), goal (x, y, θg), obstacles (k, 2) the other
+        robots; ball (x, y): the ball the robot plays (an obstacle it may touch at its
+        goal), None for none; run_in m of straight approach on the goal heading; face: the
+        face driven last (for hysteresis: pass the previous path's ``face``), 0 for none;
+        keep_out: the side (±1) of the goal area to keep out of (0: none)."""
         s, g = _validate.start_goal(start, goal)
         obs = _validate.obstacles(obstacles)
+        flag = _NO_BALL
+        if ball is not None:
+            obs = np.concatenate([obs, _validate.balls(ball, 1)])
+            flag = _BALL.copy()
         req = Request(
-            np.array([s]),
-            np.array([g]),
+            s,
+            g,
             obs[None],
             _validate.run_in(run_in, 1),
             _validate.faces(face, 1),
             _validate.faces(keep_out, 1, "keep_out"),
+            flag if flag is not _NO_BALL else _NO_BALL.copy(),
         )
         return self._plan_arrays(req)[0]
 
     def plan_batch(
-        self, starts, goals, obstacles=None, *, run_in=None, faces=None, keep_out=None
+        self, starts, goals, obstacles=None, *, balls=None, run_in=None, faces=None, keep_out=None
     ) -> PathBatch:
         """B paths at once: starts (B, 4), goals (B, 3), obstacles (B, k, 2) or (k, 2),
-        run_in (B,) or a scalar, faces (B,) hints, keep_out (B,) sides; a PathBatch."""
-        return self._plan_arrays(make_request(starts, goals, obstacles, run_in, faces, keep_out))
+        balls (B, 2) or (2,) the ball each plays (None: none), run_in (B,) or a scalar,
+        faces (B,) hints, keep_out (B,) sides; a PathBatch."""
+        return self._plan_arrays(
+            make_request(starts, goals, obstacles, run_in, faces, keep_out, balls)
+        )

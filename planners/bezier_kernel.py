@@ -100,9 +100,9 @@ def _room_behind(gx, gy, gth, xl, yl, cut, pa, pb, pc):
 def _free_behind(gx, gy, gth, length, obs, clearance, struck):
     ux, uy = math.cos(gth), math.sin(gth)
     for j in range(obs.shape[0]):
-        rx, ry = obs[j, 0] - gx, obs[j, 1] - gy
-        if rx * rx + ry * ry < struck * struck:
+        if struck[j]:
             continue
+        rx, ry = obs[j, 0] - gx, obs[j, 1] - gy
         back = -(rx * ux + ry * uy)
         lat = rx * uy - ry * ux
         if abs(lat) >= clearance:
@@ -147,8 +147,6 @@ def _choose_face(
     hysteresis,
     speed_cost,
     allow_reverse,
-    gx,
-    gy,
     struck,
 ):
     if not allow_reverse:
@@ -168,7 +166,7 @@ def _choose_face(
             cost += hysteresis
         c, s = math.cos(heading), math.sin(heading)
         for j in range(obs.shape[0]):
-            if math.hypot(obs[j, 0] - gx, obs[j, 1] - gy) < struck:
+            if struck[j]:
                 continue
             ox, oy = obs[j, 0] - x0, obs[j, 1] - y0
             d = math.hypot(ox, oy)
@@ -298,6 +296,7 @@ def plan(
     run_in,
     hints,
     keep,
+    touch,
     lam_rows,
     stacks,
     fp,
@@ -310,7 +309,8 @@ def plan(
     ctrl,
 ):
     """Plan B robots (``bezier_planner.plan_one`` each); keep (B,) the side of the goal
-    area each keeps out of (0: none). stacks (3, L, N, N, m): basis values and
+    area each keeps out of (0: none); touch (B,) how many of its last obstacles it may
+    touch at its goal. stacks (3, L, N, N, m): basis values and
     derivatives, [kind, λ row, order, point, sample]. Writes the PathBatch rows: goals_out
     (B, 3); points (B, M, 2); rows (3, B, M) s, curvature, heading; per (4, B)
     min_clearance, tight_s, blocked_s, run_in_s; ints (5, B) clear, repaired, face, count,
@@ -351,9 +351,11 @@ def plan(
                 x0, y0, gx, gy, gth, rin, kside, kfront, khalf, xl, yl, cut
             )
         goals_out[b, 0], goals_out[b, 1], goals_out[b, 2] = gx, gy, gth
-        struck_r = fp[F_STRIKE]
+        for j in range(k):  # approach.touchable
+            r = fp[F_STRIKE] if j == k - 1 else R
+            struck[j] = j >= k - touch[b] and math.hypot(ob[j, 0] - gx, ob[j, 1] - gy) < r
         ex, ey, length, direct = _run_in_end(
-            x0, y0, th, v, gx, gy, gth, rin, xl, yl, cut, pa, pb, pc, ob, R, struck_r
+            x0, y0, th, v, gx, gy, gth, rin, xl, yl, cut, pa, pb, pc, ob, R, struck
         )
         face = _choose_face(
             th,
@@ -369,9 +371,7 @@ def plan(
             fp[F_HYST],
             fp[F_SPEED_COST],
             ip[I_REVERSE] != 0,
-            gx,
-            gy,
-            struck_r,
+            struck,
         )
         li = lam_rows[b]
 
@@ -394,7 +394,7 @@ def plan(
             ax, ay = 0.5 * (x0 + ex), 0.5 * (y0 + ey)
         elif ip[I_HEADING]:
             d_b = min(fp[F_BEHIND], fp[F_BEHIND_FRAC] * dist)
-            d_b = max(_free_behind(ex, ey, gth, d_b, ob, R - fp[F_MARGIN], struck_r), 0.25 * d_b)
+            d_b = max(_free_behind(ex, ey, gth, d_b, ob, R - fp[F_MARGIN], struck), 0.25 * d_b)
             n_tail = 0
             for f in (2.0, 1.0):
                 if f == 2.0 and not ip[I_STRAIGHT_END]:
@@ -414,8 +414,8 @@ def plan(
             n_tail += 1
         for j in range(k):  # clearance.required
             d0 = math.hypot(ob[j, 0] - x0, ob[j, 1] - y0)
-            need[j] = max(d0 - NEAR_SLACK, 0.0) if d0 < R else R
-            struck[j] = math.hypot(ob[j, 0] - gx, ob[j, 1] - gy) < struck_r
+            floor = R - fp[F_MARGIN] if d0 >= R - fp[F_MARGIN] else 0.0
+            need[j] = max(d0 - NEAR_SLACK, floor) if d0 < R else R
         free_start = abs(v) < fp[F_FREE_START]
 
         # --- obstacles near the way
@@ -644,8 +644,8 @@ def _report(pts, s, M, obs, need, struck, gx, gy, clearance, margin, kside, kfro
         ox, oy = obs[j, 0], obs[j, 1]
         if not (lo_x - reach <= ox <= hi_x + reach and lo_y - reach <= oy <= hi_y + reach):
             continue
-        touch = need[j] - (NEAR_SLACK_BLOCKED - NEAR_SLACK) if need[j] < clearance else need[j]
-        touch = min(touch, clearance - margin)
+        apart = clearance - margin
+        touch = apart if need[j] >= apart else max(need[j] - (NEAR_SLACK_BLOCKED - NEAR_SLACK), 0.0)
         lim_tight, lim_touch = need[j] * need[j] + allow, touch * touch + allow
         skip = struck[j]
         for i in range(M):
@@ -780,7 +780,7 @@ def basis_stacks(lams: tuple[float, ...], m: int, N: int) -> np.ndarray:
 def _lam_rows(lams: np.ndarray) -> tuple[tuple[float, ...], np.ndarray]:
     """The distinct λ values and each robot's index among them."""
     first = float(lams[0]) if lams.shape[0] else 0.0
-    if not (lams != first).any():
+    if lams.shape[0] < 2 or not (lams != first).any():
         return (first,), _zeros(lams.shape[0])
     values = tuple(dict.fromkeys(lams.tolist()))
     return values, np.array([values.index(x) for x in lams.tolist()], dtype=np.int64)
@@ -797,6 +797,12 @@ def _keep(keep_out, B: int) -> np.ndarray:
     if keep_out is None:
         return _zeros(B)
     return np.ascontiguousarray(keep_out, dtype=np.int64)
+
+
+def _touch(touch, B: int) -> np.ndarray:
+    if touch is None:
+        return _zeros(B)
+    return np.ascontiguousarray(touch, dtype=np.int64)
 
 
 def plan_compiled(planner, req, lams: np.ndarray) -> PathBatch:
@@ -827,6 +833,7 @@ def plan_compiled(planner, req, lams: np.ndarray) -> PathBatch:
         c(req.run_in),
         c(req.faces, dtype=np.int64),
         _keep(req.keep_out, B),
+        _touch(req.touch, B),
         rows,
         stacks,
         fp,

@@ -44,7 +44,7 @@ import numpy as np
 
 from . import accel
 from . import clearance as rules
-from .approach import choose_face, free_behind, robot_field, run_in_end
+from .approach import choose_face, free_behind, robot_field, run_in_end, touchable
 from .base import ClearanceConfig, Planner, Request
 from .bezier import bernstein_like_derivatives, check_lambda
 from .field import clamp_point
@@ -201,20 +201,27 @@ def _closest(points: np.ndarray, obstacles: np.ndarray, mask: np.ndarray):
 
 
 def plan_one(
-    cfg: BezierConfig, lam: float, start, goal, run_in: float, hint: int, obs, keep: int = 0
+    cfg: BezierConfig,
+    lam: float,
+    start,
+    goal,
+    run_in: float,
+    hint: int,
+    obs,
+    keep: int = 0,
+    touch: int = 0,
 ):
     """One robot's path as a dict of PathBatch row arrays (see :func:`_plan_reference`);
-    keep: the side of the goal area it keeps out of (0: none)."""
+    keep: the side of the goal area it keeps out of (0: none); touch: how many of the last
+    obstacles it may touch at its goal (the ball it plays and what contests it)."""
     m, R = cfg.num_points, cfg.clearance
     x0, y0, th, v = (float(a) for a in start)
     gx, gy, gth, run_in, limits, box = robot_field(
         cfg, x0, y0, float(goal[0]), float(goal[1]), float(goal[2]), run_in, keep
     )
     G = np.array([gx, gy])
-    struck_r = cfg.strike_radius
-    ex, ey, length, direct = run_in_end(
-        x0, y0, th, v, gx, gy, gth, run_in, limits, obs, R, struck_r
-    )
+    struck = touchable(obs, gx, gy, touch, cfg.strike_radius, R)
+    ex, ey, length, direct = run_in_end(x0, y0, th, v, gx, gy, gth, run_in, limits, obs, R, struck)
     face = choose_face(
         th,
         v,
@@ -229,9 +236,7 @@ def plan_one(
         cfg.face_hysteresis,
         cfg.face_speed_cost,
         cfg.allow_reverse,
-        gx,
-        gy,
-        struck_r,
+        struck,
     )
 
     # --- the polygon without obstacles: robot, point ahead, point behind, E
@@ -248,7 +253,7 @@ def plan_one(
     elif cfg.use_goal_heading:
         d_b = min(cfg.behind_distance, cfg.behind_max_fraction * dist)
         # like the run-in, the hitting-angle point stays clear of obstacles behind E
-        d_b = max(free_behind(ex, ey, gth, d_b, obs, R - cfg.margin, struck_r), 0.25 * d_b)
+        d_b = max(free_behind(ex, ey, gth, d_b, obs, R - cfg.margin, struck), 0.25 * d_b)
         behind = [
             np.array(
                 clamp_point(ex - f * d_b * math.cos(gth), ey - f * d_b * math.sin(gth), limits)
@@ -256,7 +261,7 @@ def plan_one(
             for f in ((2.0, 1.0) if cfg.straight_end else (1.0,))
         ]
         tail = [*behind, E]
-    need, struck = rules.required(P0, G, obs, R, cfg.strike_radius)
+    need, struck = rules.required(P0, obs, R, struck, cfg.margin)
     free_start = abs(v) < cfg.free_start_speed  # it can still turn on the spot
 
     # --- obstacles near the way become control points, in the order the way passes them
@@ -393,6 +398,7 @@ def _plan_reference(cfg: BezierConfig, lams: np.ndarray, req: Request, name: str
             int(req.faces[b]),
             req.obstacles[b],
             int(req.keep_out[b]),
+            int(req.touch[b]),
         )
         out["goal"][b] = row["goal"]
         c = row["points"].shape[0]
@@ -459,7 +465,7 @@ class BezierPlanner(Planner):
         return _plan_reference(self.config, lams, req, self.name)
 
 
-_REQ_FIELDS = ("starts", "goals", "obstacles", "run_in", "faces", "keep_out")
+_REQ_FIELDS = ("starts", "goals", "obstacles", "run_in", "faces", "keep_out", "touch")
 
 
 class BezierLikePlanner(BezierPlanner):

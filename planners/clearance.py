@@ -4,10 +4,12 @@ A path (a polyline of samples) must keep ``clearance`` R = robot radius + obstac
 + margin from every obstacle centre, with three refinements a robot needs:
 
 - an obstacle the robot already touches (closer than R to the start) may not come closer
-  than it is now, less ``NEAR_SLACK``: the path must lead away from it, not through it;
-- an obstacle centred within ``strike_radius`` of the goal is what the robot goes to
-  (the ball it strikes or plays: no robot can stand that close to a goal pose) and is not
-  checked where the path is within R of the goal: touching it there is the point;
+  than it is now, less ``NEAR_SLACK``, nor (when their bounding circles are still apart)
+  closer than the circles' touching distance R - margin: the path must lead away from it,
+  not through it, and replanning frame after frame cannot creep it into contact;
+- the ball the robot plays (given apart from the robots, and centred within
+  ``strike_radius`` of the goal), and what the caller says contests it, are not checked
+  where the path is within R of the goal: touching them there is the point;
 - samples are checked with the polyline allowance h²/4 (h the longest segment): if every
   sample is at least sqrt(r² + h²/4) from an obstacle, every point of the polyline is at
   least r from it;
@@ -42,17 +44,20 @@ FAR = 2.0
 
 def required(
     start: np.ndarray,
-    goal: np.ndarray,
     obstacles: np.ndarray,
     clearance: float,
-    strike_radius: float,
+    struck: np.ndarray | None = None,
+    margin: float = 0.0,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Per obstacle: the distance a path must keep (k,) and whether it is the one the
-    robot goes to (k,)."""
+    """Per obstacle: the distance a path must keep (k,), and (k,) whether the robot may
+    touch it at its goal (``struck``, see :func:`planners.approach.touchable`; None:
+    none)."""
     d0 = np.hypot(obstacles[:, 0] - start[0], obstacles[:, 1] - start[1])
-    need = np.where(d0 < clearance, np.maximum(d0 - NEAR_SLACK, 0.0), clearance)
-    dg = np.hypot(obstacles[:, 0] - goal[0], obstacles[:, 1] - goal[1])
-    return need, dg < strike_radius
+    floor = np.where(d0 >= clearance - margin, clearance - margin, 0.0)
+    need = np.where(d0 < clearance, np.maximum(d0 - NEAR_SLACK, floor), clearance)
+    if struck is None:
+        struck = np.zeros(obstacles.shape[0], dtype=bool)
+    return need, struck
 
 
 def checked(points: np.ndarray, goal: np.ndarray, struck: np.ndarray, clearance: float):
@@ -92,8 +97,10 @@ def report(
     first_tight = min(int(tight[0]) if tight.size else m, into)
     if first_tight == m:
         return True, dmin, math.inf, math.inf
-    touch = np.minimum(
-        need - (NEAR_SLACK_BLOCKED - NEAR_SLACK) * (need < clearance), clearance - margin
+    # the bounding circles' touching distance, or less than the robot stands now
+    apart = clearance - margin
+    touch = np.where(
+        need >= apart, apart, np.maximum(need - (NEAR_SLACK_BLOCKED - NEAR_SLACK), 0.0)
     )
     rows = np.flatnonzero(((d2 < touch[None, :] ** 2 + allow) & mask).any(1))
     first_blocked = min(int(rows[0]) if rows.size else m, into)

@@ -47,9 +47,8 @@ class JollyCubicPlanner(Planner):
 
     def _plan_arrays(self, req: Request) -> PathBatch:
         cfg = self.config
-        goals, ends, lengths, faces, direct, fields = approach.prepare(
-            req.starts, req.goals, req.obstacles, req.run_in, req.faces, cfg, req.keep_out
-        )
+        prep = approach.prepare(req, cfg)
+        goals, ends, faces, fields = prep.goals, prep.ends, prep.faces, prep.fields
         m = cfg.num_points
         cub = _cubic(m)
         fr = np.linspace(0.1, cfg.max_fraction, cfg.num_fractions)
@@ -77,7 +76,7 @@ class JollyCubicPlanner(Planner):
             if box[0] != 0.0:
                 slack[rules.entering_any(pts, box)] = -1.0
             if obs.shape[0]:
-                need, struck = rules.required(p0, goals[b], obs, cfg.clearance, cfg.strike_radius)
+                need, struck = rules.required(p0, obs, cfg.clearance, prep.struck[b], cfg.margin)
                 d_obs = np.hypot(*(pts[:, :, None, :] - obs[None, None]).transpose(3, 0, 1, 2))
                 mask = rules.checked(pts.reshape(-1, 2), goals[b], struck, cfg.clearance)
                 free = np.where(mask.reshape(d_obs.shape), d_obs - need, np.inf).min((1, 2))
@@ -88,6 +87,4 @@ class JollyCubicPlanner(Planner):
             )
             curves.append(pts[pick])
             control[b] = ctrl[pick]
-        return finish(
-            curves, req, goals, ends, lengths, faces, direct, fields, cfg, self.name, control
-        )
+        return finish(curves, req, prep, cfg, self.name, control)

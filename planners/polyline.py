@@ -46,20 +46,17 @@ def _tangents(points: np.ndarray, fallback: float) -> np.ndarray:
 def finish(
     approach: list[np.ndarray],
     req: Request,
-    goals: np.ndarray,
-    ends: np.ndarray,
-    lengths: np.ndarray,
-    faces: np.ndarray,
-    direct: np.ndarray,
-    fields: list,
+    prep,
     cfg,
     planner: str,
     control: np.ndarray | None = None,
 ) -> PathBatch:
-    """A PathBatch from per-robot approach polylines (m_b, 2) ending at ``ends[b]``, then
-    the run-in to ``goals[b]`` (the requested goals kept on the field); a ``direct`` robot
-    (in its run-in's funnel) approaches E in a straight segment instead. ``control``
-    (B, n+1, 2): the approach curves' control points, for Bézier-family planners."""
+    """A PathBatch from per-robot approach polylines (m_b, 2) ending at their approach
+    ends, then the run-in to the goals kept on the field (``prep``: what
+    :func:`planners.approach.prepare` decided); a ``direct`` robot (in its run-in's funnel)
+    approaches E in a straight segment instead. ``control`` (B, n+1, 2): the approach
+    curves' control points, for Bézier-family planners."""
+    goals, ends, lengths, faces, direct, fields, touched = prep
     B = len(req)
     R = cfg.clearance
     rows = []
@@ -86,7 +83,7 @@ def finish(
             kap[-n_run:] = 0.0
         s = cumulative_length(pts)
         need, struck = rules.required(
-            req.starts[b, :2], goal, req.obstacles[b], R, cfg.strike_radius
+            req.starts[b, :2], req.obstacles[b], R, touched[b], cfg.margin
         )
         report = rules.report(pts, s, req.obstacles[b], need, struck, goal, R, cfg.margin, box)
         run_at = float(s[-n_run - 1]) if n_run else math.inf

@@ -25,9 +25,7 @@ class StraightPlanner(Planner):
 
     def _plan_arrays(self, req: Request) -> PathBatch:
         cfg = self.config
-        goals, ends, lengths, faces, direct, fields = approach.prepare(
-            req.starts, req.goals, req.obstacles, req.run_in, req.faces, cfg, req.keep_out
-        )
+        prep = approach.prepare(req, cfg)
         t = np.linspace(0.0, 1.0, max(cfg.num_points, 2))[:, None]
-        lines = [s[:2] + t * (e[:2] - s[:2]) for s, e in zip(req.starts, ends, strict=True)]
-        return finish(lines, req, goals, ends, lengths, faces, direct, fields, cfg, self.name)
+        lines = [s[:2] + t * (e[:2] - s[:2]) for s, e in zip(req.starts, prep.ends, strict=True)]
+        return finish(lines, req, prep, cfg, self.name)

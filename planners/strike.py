@@ -18,11 +18,11 @@ robot heavy beside the ball), and n is solved so that this points along the aim.
 The call sequence a user and the built-in team both follow, every control frame::
 
     goal, run_in, speed = strike_goal(start, ball, aim)
-    path = planner.plan(start, goal, obstacles_and_ball, run_in=run_in, face=last.face)
+    path = planner.plan(start, goal, robots, ball=ball[:2], run_in=run_in, face=last.face)
     left, right = controller.command(path, start[:3], start[3], arrival_speed=speed)
 
-with the ball among the obstacles, so that the approach goes round it (the clearance rules
-let the run-in touch it). Plain floats, SI units.
+with the ball given apart from the other robots: the approach goes round it like round
+any obstacle, and only the end of the run-in may touch it. Plain floats, SI units.
 """
 
 from __future__ import annotations

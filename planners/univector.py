@@ -133,10 +133,8 @@ class UnivectorPlanner(Planner):
 
     def _plan_arrays(self, req: Request) -> PathBatch:
         cfg = self.config
-        kept, ends, lengths, faces, direct, fields = approach.prepare(
-            req.starts, req.goals, req.obstacles, req.run_in, req.faces, cfg, req.keep_out
-        )
-        starts, goals, obs = req.starts, ends, req.obstacles
+        prep = approach.prepare(req, cfg)
+        starts, goals, obs = req.starts, prep.ends, req.obstacles
         B = starts.shape[0]
         h = cfg.step
         x = starts[:, 0] + 1j * starts[:, 1]
@@ -171,7 +169,7 @@ class UnivectorPlanner(Planner):
             pts[:, i + 1] = x
             count += active
         lines = resample(pts, count, goals, cfg.num_points)
-        return finish(lines, req, kept, ends, lengths, faces, direct, fields, cfg, self.name)
+        return finish(lines, req, prep, cfg, self.name)
 
 
 # Every STALL_WINDOW steps, a path that moved less than STALL_FRACTION of the length it

@@ -110,10 +110,11 @@ class StrikeRunner:
             start = (r[0], r[1], r[2], r[3] * math.cos(r[2]) + r[4] * math.sin(r[2]))
             ball = s.ball
             if touch is None:
-                obstacles = np.vstack([s.robots["yellow"][:, :2], ball[None, :2]])
                 t0 = time.perf_counter()
                 goal, run_in, speed = strike_goal(start, ball, scene.aim, self.strike)
-                path = self.planner.plan(start, goal, obstacles, run_in=run_in, face=face)
+                path = self.planner.plan(
+                    start, goal, s.robots["yellow"][:, :2], ball=ball[:2], run_in=run_in, face=face
+                )
                 left, right = self.controller.command(path, start[:3], start[3], speed, dt, r[5])
                 plan_s += time.perf_counter() - t0
                 replans += 1

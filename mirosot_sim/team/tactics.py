@@ -159,18 +159,22 @@ class Tactics:
         rows = robots.tolist() if hasattr(robots, "tolist") else robots
         ball = tuple(float(v) for v in ball[:4])
         bx, by = ball[0], ball[1]
-        gx = side * p.half_length  # own goal centre (gx, 0)
-        n_def = sum(r == Role.DEFENDER for r in roles)
-        k_def = 0
+        # defenders take their places along the line in the order they stand (by y, the
+        # highest first), so that they never cross each other to get there
+        backs = sorted(
+            (i for i, r in enumerate(roles) if r == Role.DEFENDER), key=lambda i: -rows[i][1]
+        )
+        n_def = len(backs)
         front = p.half_length - p.goal_area_depth - m
         goals, arrive, run_in = [], [], []
         for i, role in enumerate(roles):
             if role == Role.GOALKEEPER:
                 pose, speed, aim = self._keeper(ball, side)
-                if aim is not None:  # clearing the ball: a strike
-                    pose, length, speed = self._strike(rows[i], ball, aim)
-                else:
-                    length = 0.0
+                length = 0.0
+                if aim is not None:  # clearing the ball: a strike, from within its area
+                    strike, k, v = self._strike(rows[i], ball, aim)
+                    if self._in_penalty_area(strike[0], strike[1], side):
+                        pose, length, speed = strike, k, v
                 goals.append(pose)
                 arrive.append(speed)
                 run_in.append(length)
@@ -187,18 +191,15 @@ class Tactics:
                     continue
                 speed = 0.0  # the strike would take it into its own goal area: wait outside
             elif role == Role.DEFENDER:
-                spread = 0.0 if n_def == 1 else (0.14 if k_def % 2 == 0 else -0.14)
-                k_def += 1
-                ux, uy = bx - gx, by
-                d = math.hypot(ux, uy)
-                ux, uy = (ux / d, uy / d) if d > 1e-9 else (float(attack), 0.0)
-                reach = min(max(0.45 * d, 0.32), 0.6)
-                x, y = gx + ux * reach - uy * spread, ux * spread + uy * reach
-                th = math.atan2(uy, ux)
+                x, y = self.defence_spot(bx, by, side, n_def, backs.index(i))
+                th = math.pi / 2  # along the line: it follows the ball sideways
             else:  # supporter: behind the ball towards its own goal, on the other wing
                 wing = -math.copysign(1.0, by) if abs(by) > 0.05 else 1.0
                 x, y = bx - attack * 0.35, 0.45 * by + wing * 0.25
                 th = 0.0 if attack > 0 else math.pi
+                # well in front of the defence line: the defenders and the keeper hold the
+                # penalty area (more than three of a team in it is a penalty kick)
+                x = side * min(side * x, self.defence_x - self.SUPPORT_GAP)
             x, y = clamp_to_pitch(x, y, p, m)
             # field players stay out of their own goal area: two defenders there is a penalty
             if x * side > front and abs(y) < p.goal_area_half_width + m:
@@ -208,6 +209,42 @@ class Tactics:
             run_in.append(0.0)
         n = len(roles)
         return np.array(goals).reshape(n, 3), np.array(arrive), np.array(run_in)
+
+    # defenders stand this far (m) outside the penalty area's line, ...
+    DEFENCE_OUTSIDE = 0.02
+    # ... this far apart along it when there are two
+    DEFENCE_SPREAD = 0.2
+    # the supporter keeps this far (m) in front of the defence line
+    SUPPORT_GAP = 0.15
+
+    @property
+    def defence_x(self) -> float:
+        """|x| of the defence line: just outside the front of the penalty area and its arc
+        (m): one straight line, so that defenders sliding along it never meet."""
+        p = self.pitch
+        return p.half_length - p.penalty_area_depth - p.penalty_arc_depth - self.DEFENCE_OUTSIDE
+
+    def defence_spot(self, bx: float, by: float, side: int, n_def: int, k: int):
+        """(x, y) of defender k of n_def: where the line from the ball to the own goal's
+        centre crosses the defence line, never beyond the area's width (beside the posts
+        the goal is the keeper's)."""
+        p = self.pitch
+        gx = side * p.half_length
+        line = self.defence_x
+        # the ball's line to the goal centre at the defence line (the ball behind the
+        # line: the line's end on the ball's side)
+        if side * bx < line - 1e-9:
+            t = (p.half_length - line) / (p.half_length - side * bx)
+            y = t * by
+        else:
+            y = math.copysign(p.penalty_area_half_width, by)
+        reach = p.penalty_area_half_width
+        if n_def > 1:  # k 0 on the +y side
+            spread = self.DEFENCE_SPREAD
+            y = min(max(y, -reach + spread / 2), reach - spread / 2)
+            y += spread / 2 if k % 2 == 0 else -spread / 2
+        y = min(max(y, -reach), reach)
+        return gx - side * (p.half_length - line), y
 
     def _strike(self, row, ball, aim) -> tuple[tuple[float, float, float], float, float]:
         """The contact pose, run-in and speed to strike ``ball`` towards ``aim``."""
@@ -220,8 +257,8 @@ class Tactics:
         return (x, y, float(goal[2])), length, speed
 
     def _keeper(self, ball: tuple, side: int):
-        """(pose, arrival speed, aim): the keeper's spot on its line, or (when it clears a
-        loose ball out of its penalty area) the point to strike it towards."""
+        """(pose, arrival speed, aim): the keeper's spot on its line and, when a slow ball
+        lies in its penalty area, the point to clear it towards (else None)."""
         p = self.pitch
         bx, by, vx, vy = ball
         g = p.goal_half_width - 0.03
@@ -236,5 +273,12 @@ class Tactics:
         )
         if in_box and abs(bx) < p.half_length and math.hypot(vx, vy) < 0.3:  # clear it out
             th = math.atan2(-0.5 * by, -side)
-            return (bx, by, th), 0.0, (bx + math.cos(th), by + math.sin(th))
+            return (line, y, math.pi / 2), 0.0, (bx + math.cos(th), by + math.sin(th))
         return (line, y, math.pi / 2), 0.0, None
+
+    def _in_penalty_area(self, x: float, y: float, side: int) -> bool:
+        """Whether (x, y) lies in the rectangle of the own penalty area (on the pitch)."""
+        p = self.pitch
+        return p.half_length > x * side > p.half_length - p.penalty_area_depth and abs(y) < (
+            p.penalty_area_half_width
+        )

@@ -112,6 +112,7 @@ class Team:
         self.turn_rate = 2 * robot.max_speed / robot.axle_length
         self.clock = PlannerClock()
         self.last: TeamPlan | None = None
+        self._flipped = [False] * n  # whether each robot's standing target is turned round
         self._stalled = [0] * n  # frames each robot has been blocked short of its target
         self._backing = [0] * n  # frames left of backing off
         self._back_to: dict[int, tuple[float, float, float]] = {}  # where each backs off to
@@ -157,6 +158,58 @@ class Team:
             arrive[i] = 0.0
             run_in[i] = 0.0
 
+    # a standing target's heading is turned to the way of arrival beyond this cosine
+    # (hysteresis either side of square to it) and farther than this (m)
+    AXIS_COS, AXIS_NEAR = 0.2, 0.05
+
+    def _axes(self, rows: list, goals: np.ndarray, arrive: np.ndarray, run_in: np.ndarray):
+        """A target a robot stops at has a heading *axis*, not a direction: the robot may
+        end on either face (the controller aligns either). Point it the way the robot
+        arrives, so that its path does not curl round to come in the other way (in
+        place on ``goals``)."""
+        for i, (x, y, *_) in enumerate(rows):
+            if arrive[i] > 0.0 or run_in[i] > 0.0:
+                self._flipped[i] = False  # a strike: the heading is the hitting angle
+                continue
+            th = float(goals[i, 2])
+            dx, dy = goals[i, 0] - x, goals[i, 1] - y
+            d = math.hypot(dx, dy)
+            if d > self.AXIS_NEAR:
+                c = (math.cos(th) * dx + math.sin(th) * dy) / d
+                if c < -self.AXIS_COS:
+                    self._flipped[i] = True
+                elif c > self.AXIS_COS:
+                    self._flipped[i] = False
+            if self._flipped[i]:
+                goals[i, 2] = math.remainder(th + math.pi, 2.0 * math.pi)
+
+    # an opponent this close (m, centres) to the ball contests it
+    CONTEST = 0.10
+
+    def _contest(self, obstacles, others, ball, run_in) -> np.ndarray:
+        """(n,) how many of each robot's last obstacles it may touch at its goal: the
+        ball, and for a robot striking it the opponents at the ball (moved just before
+        it), which it may push to play it; never a team mate (in place on
+        ``obstacles``)."""
+        touch = np.ones(self.n, dtype=np.intp)
+        m = len(others)
+        if m == 0 or not (run_in > 0.0).any():
+            return touch
+        near = np.flatnonzero(
+            np.hypot(others[:, 0] - ball[0], others[:, 1] - ball[1]) < self.CONTEST
+        )
+        if near.size == 0:
+            return touch
+        k = obstacles.shape[1]
+        first = k - 1 - m  # the opponents' columns: after the n - 1 team mates
+        order = np.r_[
+            np.arange(first), first + np.setdiff1d(np.arange(m), near), first + near, k - 1
+        ]
+        for i in np.flatnonzero(run_in > 0.0):
+            obstacles[i] = obstacles[i, order]
+            touch[i] = 1 + near.size
+        return touch
+
     def _others(self, total: int) -> np.ndarray:
         """(n, total - 1) indices of every robot but robot i, for each own robot i."""
         rows = self._other_rows.get(total)
@@ -200,6 +253,7 @@ class Team:
         roles = self.roles.assign(cost, depth)
         goals, arrive, run_in = self.tactics.targets(roles, rows, b, side)
         self._unjam(rows, others, goals, arrive, run_in)
+        self._axes(rows, goals, arrive, run_in)
         if targets is not None:  # an agent's orders: poses to reach, no strike run-in
             idx, poses = targets
             goals[idx], arrive[idx], run_in[idx] = poses[:, :3], poses[:, 3], 0.0
@@ -213,20 +267,26 @@ class Team:
         obstacles = np.empty((n, robots, 2))
         obstacles[:, : robots - 1] = everyone[self._others(robots)]  # all robots but oneself
         obstacles[:, robots - 1] = ball[:2]
+        touch = self._contest(obstacles, others, ball, run_in)
         # field robots keep out of their own goal area (a second robot in it is a penalty
         # kick); the keeper may go in
-        keep = np.where(np.array(roles) == Role.GOALKEEPER, 0, side) if n > 1 else np.zeros(n)
-        keep = keep.astype(np.intp)
+        keep = np.array([0 if r == Role.GOALKEEPER or n == 1 else side for r in roles], np.intp)
         faces = self._faces
         requests = []
         for planner, idx in self._groups.values():
             # the team's own arrays are well formed: no validation on the way
             if len(idx) == n:  # one planner for the whole team: no gathers
-                req = Request(starts, goals, obstacles, run_in, faces.copy(), keep)
+                req = Request(starts, goals, obstacles, run_in, faces.copy(), keep, touch)
                 requests.append((planner, None, req))
             else:
                 req = Request(
-                    starts[idx], goals[idx], obstacles[idx], run_in[idx], faces[idx], keep[idx]
+                    starts[idx],
+                    goals[idx],
+                    obstacles[idx],
+                    run_in[idx],
+                    faces[idx],
+                    keep[idx],
+                    touch[idx],
                 )
                 requests.append((planner, idx, req))
         plan = TeamPlan(

@@ -39,7 +39,7 @@ CONFIGS = [
 
 def awkward_scenes(rng):
     """Random scenes plus the corners of the algorithm, as (starts, goals, obstacles,
-    run-ins, face hints, keep-out sides)."""
+    run-ins, face hints, keep-out sides, balls or None)."""
     for i in range(30):
         s, g, o = random_scene(rng, 10, 9)
         s[:4, 3] = 0.0  # some at rest
@@ -49,7 +49,12 @@ def awkward_scenes(rng):
             s[:4, 0] = np.sign(s[:4, 0]) * rng.uniform(0.7, 1.05, 4)
             g[4:7, 0] = np.sign(g[4:7, 0]) * rng.uniform(0.8, 1.05, 3)
             keep[:7] = np.where(rng.random(7) < 0.8, np.sign(s[:7, 0]), -np.sign(s[:7, 0]))
-        yield s, g, o, run, rng.integers(-1, 2, 10), keep
+        balls = None
+        if i % 2:  # a ball to play: on some robots' goals (a strike), elsewhere for others
+            balls = rng.uniform(-1.0, 1.0, (10, 2))
+            on = rng.random(10) < 0.6
+            balls[on] = g[on, :2] + 0.059 * np.c_[np.cos(g[on, 2]), np.sin(g[on, 2])]
+        yield s, g, o, run, rng.integers(-1, 2, 10), keep, balls
     s, g, o = random_scene(rng, 10, 9)
     g[:3, :2] = s[:3, :2]  # start == goal
     o[3, 0] = g[3, :2] + [0.03, 0.0]  # an obstacle on the goal
@@ -63,7 +68,9 @@ def awkward_scenes(rng):
     s[8, :2], s[8, 2] = g[8, :2] - 0.08 * u, g[8, 2]  # row 8 stands in its run-in's funnel
     run = np.full(10, 0.15)
     for cut in (9, 1, 0):  # all, a single obstacle, none
-        yield s, g, o[:, :cut], run, np.zeros(10, dtype=int), np.sign(s[:, 0]).astype(int)
+        yield s, g, o[:, :cut], run, np.zeros(10, dtype=int), np.sign(s[:, 0]).astype(int), None
+    # the ball on every goal, one more robot beside it
+    yield s, g, o, run, np.zeros(10, dtype=int), np.zeros(10, dtype=int), g[:, :2] + 0.03
 
 
 def assert_same(ref, fast, note):
@@ -99,20 +106,21 @@ def assert_same(ref, fast, note):
 def test_compiled_planner_matches_the_numpy_reference(name, params):
     p = get_planner(name, **params)
     rng = np.random.default_rng(len(name) + len(params))
-    for i, (s, g, o, run, faces, keep) in enumerate(awkward_scenes(rng)):
+    for i, (s, g, o, run, faces, keep, balls) in enumerate(awkward_scenes(rng)):
+        kw = dict(balls=balls, run_in=run, faces=faces, keep_out=keep)
         with accel.forced(False):
-            ref = p.plan_batch(s, g, o, run_in=run, faces=faces, keep_out=keep)
+            ref = p.plan_batch(s, g, o, **kw)
         with accel.forced(True):
-            fast = p.plan_batch(s, g, o, run_in=run, faces=faces, keep_out=keep)
+            fast = p.plan_batch(s, g, o, **kw)
         assert_same(ref, fast, f"{name} {params} scene {i}: ")
 
 
 def test_the_sweep_exercises_the_repair_the_run_in_and_both_faces():
     p = get_planner("bezier_like", **AREA)
     repaired = inserted = direct = backwards = moved = 0
-    for s, g, o, run, faces, keep in awkward_scenes(np.random.default_rng(0)):
+    for s, g, o, run, faces, keep, balls in awkward_scenes(np.random.default_rng(0)):
         with accel.forced(True):
-            b = p.plan_batch(s, g, o, run_in=run, faces=faces, keep_out=keep)
+            b = p.plan_batch(s, g, o, balls=balls, run_in=run, faces=faces, keep_out=keep)
         repaired += int(b.repaired.sum())
         inserted += int((b.order > 3).sum())  # obstacle points in the polygon
         direct += int((b.run_in_s == 0.0).sum())

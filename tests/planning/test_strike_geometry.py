@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from planners import StrikeConfig, approach, clearance, get_planner, strike_goal
+from planners.approach import touchable
 from planners.field import Field, clamp
 from planners.strike import face_normal
 
@@ -80,7 +81,7 @@ def test_a_robot_in_the_funnel_joins_the_line_ahead_instead_of_going_back():
 
 def test_an_obstacle_on_the_line_shortens_the_run_in():
     obs = np.array([[-0.3, 0.02]])
-    left = approach.free_behind(0.0, 0.0, 0.0, 0.5, obs, 0.121, 0.07)
+    left = approach.free_behind(0.0, 0.0, 0.0, 0.5, obs, 0.121)
     assert left == pytest.approx(0.3 - math.sqrt(0.121**2 - 0.02**2))
 
 
@@ -106,19 +107,40 @@ def test_a_face_pointing_into_a_touching_obstacle_is_refused():
 
 def test_a_touching_obstacle_may_not_come_closer_and_the_ball_at_the_goal_is_not_checked():
     start, goal = np.array([0.0, 0.0]), np.array([1.0, 0.0])
-    obs = np.array([[0.0, 0.1], [1.05, 0.0], [0.5, 0.5]])
-    need, struck = clearance.required(start, goal, obs, 0.121, 0.07)
-    assert need[0] == pytest.approx(0.1 - clearance.NEAR_SLACK) and need[2] == 0.121
-    assert struck.tolist() == [False, True, False]
+    obs = np.array([[0.0, 0.1], [0.5, 0.5], [1.05, 0.0]])  # the last: the ball played
+    played = touchable(obs, *goal, 1, 0.07, 0.121)
+    need, struck = clearance.required(start, obs, 0.121, played, 0.015)
+    assert need[0] == pytest.approx(0.1 - clearance.NEAR_SLACK) and need[1] == 0.121
+    assert struck.tolist() == [False, False, True]
     line = np.column_stack([np.linspace(0, 1, 50), np.zeros(50)])
     s = np.linspace(0, 1, 50)
     ok, dmin, tight, blocked = clearance.report(line, s, obs, need, struck, goal, 0.121, 0.015)
     assert ok and math.isinf(tight) and math.isinf(blocked)
-    # a robot beside the goal (farther than the ball could be) blocks the end of the path
-    obs[1] = [1.09, 0.0]
-    need, struck = clearance.required(start, goal, obs, 0.121, 0.07)
+    # a robot where the ball was is no ball: it blocks the end of the path
+    assert not touchable(obs, *goal, 0, 0.07, 0.121).any()
+    need, struck = clearance.required(start, obs, 0.121, None, 0.015)
+    ok, dmin, tight, blocked = clearance.report(line, s, obs, need, struck, goal, 0.121, 0.015)
+    assert not ok and 0.85 < tight <= blocked <= 1.0
+    # nor one beside the goal, farther than the ball could be
+    obs[2] = [1.09, 0.0]
+    need, struck = clearance.required(start, obs, 0.121, touchable(obs, *goal, 1, 0.07, 0.121))
     ok, dmin, tight, blocked = clearance.report(line, s, obs, need, struck, goal, 0.121, 0.015)
     assert not ok and 0.9 < tight <= blocked <= 1.0
+
+
+def test_a_robot_beside_its_bounding_circle_distance_may_not_creep_into_contact():
+    # 11 cm apart (bounding circles 10.6 cm): the path may come no closer than 10.6 cm
+    start, obs = np.array([0.0, 0.0]), np.array([[0.11, 0.0]])
+    need, _ = clearance.required(start, obs, 0.121, None, 0.015)
+    assert need[0] == pytest.approx(0.106)
+    line = np.column_stack([np.linspace(0, 0.1, 20), np.zeros(20)])
+    s = line[:, 0].copy()
+    none = np.zeros(1, dtype=bool)
+    ok, _, tight, blocked = clearance.report(line, s, obs, need, none, line[-1], 0.121, 0.015)
+    assert not ok and tight == blocked and blocked <= 0.11 - 0.106 + 0.006
+    # already closer than that: no closer than now, less the slack
+    need, _ = clearance.required(start, np.array([[0.09, 0.0]]), 0.121, None, 0.015)
+    assert need[0] == pytest.approx(0.09 - clearance.NEAR_SLACK)
 
 
 @pytest.mark.parametrize(

@@ -147,3 +147,63 @@ def test_a_striker_gets_round_a_parked_robot_to_the_ball_without_pushing_it():
             break
     assert touched and contacts == 0
     assert np.hypot(*(world.state().robots["yellow"][0, :2] - [-0.2, 0.0])) < 0.005
+
+
+def random_balls(world, rng, n):
+    p = world.pitch
+    out = []
+    while len(out) < n:
+        ball = np.r_[rng.uniform([-1.08, -0.88], [1.08, 0.88]), rng.normal(0, 0.5, 2)]
+        if p.is_inside_playable(ball[:2], world.ball_radius):
+            out.append(ball)
+    return out
+
+
+@pytest.mark.parametrize("side", [-1, 1])
+def test_defenders_stand_on_the_penalty_area_line_between_ball_and_goal(world, tactics, side):
+    p = world.pitch
+    roles = layout(5)  # defenders are robots 2 and 4
+    robots = np.zeros((5, 6))
+    line = p.half_length - p.penalty_area_depth
+    for ball in random_balls(world, np.random.default_rng(5 + side), 300):
+        goals, arrive, _ = tactics.targets(roles, robots, ball, side)
+        d = goals[[2, 4], :2]
+        # outside the penalty area (arc included), by at most the arc and a few cm
+        assert not p.in_penalty_area(d, side).any()
+        u = d[:, 0] * side
+        assert (u <= line).all() and (u >= line - p.penalty_arc_depth - 0.03).all()
+        # never beside the posts: within the area's width, and apart
+        assert (np.abs(d[:, 1]) <= p.penalty_area_half_width + 1e-9).all()
+        assert abs(d[0, 1] - d[1, 1]) >= 2 * world.robot.radius
+        # between the ball and the goal centre: the pair straddles the ball's line there
+        bx, by = ball[:2]
+        if bx * side < line - 0.05:
+            t = (p.half_length - line) / (p.half_length - side * bx)
+            y = t * by
+            if abs(y) < p.penalty_area_half_width - tactics.DEFENCE_SPREAD:
+                assert min(d[:, 1]) <= y + 1e-9 <= max(d[:, 1]) + 2e-9
+        assert (arrive[[2, 4]] == 0).all()
+
+
+@pytest.mark.parametrize("side", [-1, 1])
+def test_the_keeper_clears_the_ball_only_within_its_own_penalty_area(world, tactics, side):
+    p = world.pitch
+    roles = layout(5)
+    robots = np.zeros((5, 6))
+    robots[0, :2] = (side * (p.half_length - 0.06), 0.0)
+    cleared = 0
+    rng = np.random.default_rng(11 + side)
+    balls = random_balls(world, rng, 400)
+    # and many slow balls round its own penalty area
+    for _ in range(400):
+        x = side * rng.uniform(p.half_length - p.penalty_area_depth - 0.1, p.half_length - 0.03)
+        balls.append(np.array([x, rng.uniform(-0.5, 0.5), *rng.normal(0, 0.1, 2)]))
+    for ball in balls:
+        goals, arrive, run_in = tactics.targets(roles, robots, ball, side)
+        if run_in[0] > 0:  # a strike: the ball and the keeper's contact pose in its area
+            cleared += 1
+            assert p.in_penalty_area(ball[None, :2], side)[0]
+            assert p.penalty_area(side).contains(goals[None, 0, :2])[0]
+        else:  # else it guards its line
+            assert goals[0, 0] == pytest.approx(side * tactics.keeper_line)
+    assert cleared > 50
