@@ -6,7 +6,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from mirosot_sim.cli import match, render, scene, verify, watch
+from mirosot_sim.cli import compare, match, render, scene, tournament, verify, watch
 from mirosot_sim.config import ConfigError
 
 
@@ -37,6 +37,8 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_parser(sub)
     watch.add_parser(sub)
     verify.add_parser(sub)
+    compare.add_parser(sub)
+    tournament.add_parser(sub)
     return parser
 
 

@@ -39,12 +39,16 @@ class Match:
         planner_params: dict[str, dict] | None = None,
         record: bool = False,
         roles: dict[str, Sequence[Role]] | None = None,
+        team_params: dict[str, dict] | None = None,
     ):
         self.world = world
         self.seed = seed
         self.rng = np.random.default_rng(seed)
         params = planner_params if planner_params is not None else load_planner_params()
         self.planner_params = self._params = params
+        # parameters that belong to a team, not to a planner name: two configurations of
+        # one planner can play each other (applied to each of that team's planners)
+        self.team_params = {t: dict(v) for t, v in (team_params or {}).items() if v}
         self._roles = dict(roles or {})  # fixed roles per team (drills), else assigned
         lg = world.league
         self.planners = {
@@ -67,10 +71,12 @@ class Match:
 
     def _build_teams(self) -> None:
         """Fresh teams and statistics (cheap: the compiled kernels are shared, not rebuilt)."""
-        world, params = self.world, self._params
+        world, base = self.world, self._params
+        planners = self._planner_specs
+        params = {t: _with_team_params(base, planners[t], self.team_params.get(t)) for t in TEAMS}
         ctrl = {
             k: v
-            for k, v in params.get("controller", {}).items()
+            for k, v in base.get("controller", {}).items()
             if k not in ("wheel_radius", "axle_length", "max_wheel_speed", "max_accel")
         }
         spec = world.robot
@@ -83,7 +89,7 @@ class Match:
                 world.ball_radius,
                 world.league.ball.rolling_resistance,
                 self._planner_specs[t],
-                params,
+                params[t],
                 ctrl,
                 strike_config(world.league),
                 roles=self._roles.get(t),
@@ -126,15 +132,29 @@ class Match:
         blue_size: int | None = None,
         yellow_size: int | None = None,
         record: bool = False,
+        blue_params: dict | None = None,
+        yellow_params: dict | None = None,
     ) -> Match:
         """A match in a league (name or TOML path) between two planners (registry names,
-        one per team or one per robot); ``record``: keep a replay (``match.recorder``)."""
+        one per team or one per robot, or one ``name:key=value`` spec per team such as
+        ``"bezier_like:lam=-0.8"``); ``blue_params`` / ``yellow_params``: parameters of
+        that team's planners, over the shipped ones; ``record``: keep a replay
+        (``match.recorder``)."""
         if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
             raise ValueError(f"seed must be a whole number >= 0, got {seed!r}")
+        blue, blue_params = _spec(blue, blue_params)
+        yellow, yellow_params = _spec(yellow, yellow_params)
         cfg = league if isinstance(league, LeagueConfig) else load_league(league)
         world = World(cfg, blue=blue_size, yellow=yellow_size)
         world.reset(seed=seed)
-        return cls(world, {"blue": blue, "yellow": yellow}, seed=seed, record=record)
+        team_params = {"blue": blue_params or {}, "yellow": yellow_params or {}}
+        return cls(
+            world,
+            {"blue": blue, "yellow": yellow},
+            seed=seed,
+            record=record,
+            team_params=team_params,
+        )
 
     @property
     def finished(self) -> bool:
@@ -238,4 +258,24 @@ class Match:
             sim_seconds=self.world.t,
             wall_seconds=self.wall_seconds,
             finished=self.referee.finished,
+            extra={"team_params": self.team_params} if self.team_params else {},
         )
+
+
+def _spec(planners: str | Sequence[str], params: dict | None) -> tuple[str | Sequence[str], dict]:
+    """A ``name:key=value`` spec split into the name and its parameters (under ``params``)."""
+    if isinstance(planners, str) and ":" in planners:
+        from mirosot_sim.batch.spec import PlannerSpec
+
+        spec = PlannerSpec.parse(planners)
+        return spec.name, {**spec.kwargs, **(params or {})}
+    return planners, dict(params or {})
+
+
+def _with_team_params(base: dict, planners: str | Sequence[str], extra: dict | None) -> dict:
+    """``base`` (parameters keyed by planner name) with ``extra`` over each of the team's
+    planners."""
+    if not extra:
+        return base
+    names = [n.strip() for n in planners.split(",")] if isinstance(planners, str) else planners
+    return {**base, **{n: {**base.get(n, {}), **extra} for n in names}}

@@ -82,6 +82,7 @@ def match_meta(match) -> dict[str, Any]:
         "seed": match.seed,
         "planners": dict(match.planners),
         "planner_params": {k: v for k, v in params.items() if k in used or k == "controller"},
+        **({"team_params": match.team_params} if match.team_params else {}),
         "control_dt": world.control_dt,
         "start_frame": world.frame,
         "path_points": PATH_POINTS,

@@ -106,7 +106,11 @@ class _MatchRerun:
         world = World(replay.league, blue=sizes["blue"], yellow=sizes["yellow"])
         world.reset(seed=meta["seed"])
         self.match = Match(
-            world, meta["planners"], seed=meta["seed"], planner_params=meta["planner_params"]
+            world,
+            meta["planners"],
+            seed=meta["seed"],
+            planner_params=meta["planner_params"],
+            team_params=meta.get("team_params"),
         )
         while world.frame < meta.get("start_frame", 0) and not self.match.finished:
             self.match.step()

@@ -19,7 +19,9 @@ import numpy as np
 from mirosot_sim.config import LeagueConfig, load_league
 from mirosot_sim.physics import World
 from mirosot_sim.physics.contacts import BALL, EpisodeCounter
+from mirosot_sim.scenarios.metrics import Tracker, TrialMetrics
 from mirosot_sim.scenarios.strike import StrikeScene, StrikeSuite
+from mirosot_sim.scenarios.wander import Wanderers
 from mirosot_sim.team.striking import FIELD_MARGIN, strike_config
 from planners import StrikeConfig, WheelSpeedController, get_planner, strike_goal
 
@@ -86,6 +88,12 @@ class StrikeRunner:
         return self._worlds[others]
 
     def run(self, scene: StrikeScene) -> StrikeResult:
+        """Play one scene: the strike's outcome."""
+        return self.measure(scene)[0]
+
+    def measure(self, scene: StrikeScene) -> tuple[StrikeResult, TrialMetrics, float]:
+        """Play one scene: the outcome, the shared trial metrics and the heading error at
+        the touch (deg, either face, against the aim; nan without a touch)."""
         world = self._world(len(scene.others))
         world.reset()
         world.place_ball(*scene.ball)
@@ -93,10 +101,15 @@ class StrikeRunner:
         world.place_robot("blue", 0, x, y, th, speed=v)
         for i, (ox, oy, oth) in enumerate(scene.others):
             world.place_robot("yellow", i, ox, oy, oth)
-        rng = np.random.default_rng([scene.seed, 7])
-        n_others = len(scene.others)
-        next_change = np.zeros(n_others)
-        top = self.suite.wander_speed / world.robot.wheel_radius
+        others = Wanderers(
+            scene.wander,
+            scene.seed,
+            self.suite.wander_speed,
+            self.suite.wander_period,
+            world.robot.wheel_radius,
+        )
+        tracker = Tracker((x, y), world.robot.size)
+        heading_err = math.nan
         dt = world.control_dt
         frames = int(round(self.suite.seconds / dt))
         face, plan_s, replans, contacts, distance = 0, 0.0, 0, 0, 0.0
@@ -112,21 +125,21 @@ class StrikeRunner:
             if touch is None:
                 obstacles = np.vstack([s.robots["yellow"][:, :2], ball[None, :2]])
                 t0 = time.perf_counter()
-                goal, run_in, speed = strike_goal(start, ball, scene.aim, self.strike)
-                path = self.planner.plan(start, goal, obstacles, run_in=run_in, face=face)
-                left, right = self.controller.command(path, start[:3], start[3], speed, dt, r[5])
+                with tracker.plan_timer():
+                    goal, run_in, speed = strike_goal(start, ball, scene.aim, self.strike)
+                    path = self.planner.plan(start, goal, obstacles, run_in=run_in, face=face)
+                    left, right = self.controller.command(
+                        path, start[:3], start[3], speed, dt, r[5]
+                    )
                 plan_s += time.perf_counter() - t0
                 replans += 1
                 face = path.face
                 world.set_wheel_speeds("blue", 0, left, right)
-            for i in range(n_others):
-                if scene.wander[i] and s.t >= next_change[i]:
-                    lo, hi = self.suite.wander_period
-                    next_change[i] = s.t + rng.uniform(lo, hi)
-                    world.set_wheel_speeds("yellow", i, *rng.uniform(-top, top, 2))
+            others.drive(world, s.t)
             world.step(1)
             c = world.contacts
             after = world.state()
+            tracker.update(after.robots["blue"][0], after.robots["yellow"], c)
             distance += math.hypot(
                 after.robots["blue"][0][0] - r[0], after.robots["blue"][0][1] - r[1]
             )
@@ -144,6 +157,7 @@ class StrikeRunner:
                     aim = math.atan2(scene.aim[1] - by, scene.aim[0] - bx)
                     touch = (frame, aim)
                     t_touch = after.t
+                    heading_err = face_error(after.robots["blue"][0][2], aim)
                     world.set_wheel_speeds("blue", 0, *after.commands["blue"][0])
                 else:
                     here = after.robots["blue"][0][:2]
@@ -159,7 +173,7 @@ class StrikeRunner:
                     angle = math.degrees(math.remainder(math.atan2(vy, vx) - touch[1], 2 * math.pi))
                     outcome = "hit" if abs(angle) <= 30.0 else "off_angle"
                     break
-        return StrikeResult(
+        result = StrikeResult(
             family=scene.family,
             seed=scene.seed,
             planner=self.name,
@@ -171,3 +185,11 @@ class StrikeRunner:
             plan_us=1e6 * plan_s / max(replans, 1),
             replans=replans,
         )
+        return result, tracker.finish(), heading_err
+
+
+def face_error(heading: float, direction: float) -> float:
+    """Degrees between a direction and the nearer of a robot's two faces (it drives both
+    ways), in [0, 90]."""
+    d = abs(math.remainder(direction - heading, math.pi))
+    return math.degrees(d)
