@@ -60,6 +60,8 @@ def test_benchmarks_run(tmp_path):
     )  # fmt: skip
     assert "Match3v3-v0" in out and "async x 2" in out and "x rSoccer" in out
     assert "rendering:" in out and "frames/s" in out
+    out = run(str(SCRIPTS / "bench_batch.py"), "--trials", "2", "--planners", "straight")
+    assert "trials/s" in out and "vs 1 worker" in out and "DIFFERENT" not in out
     out = run(str(SCRIPTS / "bench_planners.py"), "--repeats", "3")
     assert "kernels:" in out and "bezier_like" in out and "joint call" in out
     if "compiled by numba" in out:  # the numpy reference is timed beside the kernels

@@ -50,6 +50,20 @@ class GameJob:
         return "|".join(map(str, (*parts, self.league)))
 
 
+def trial_jobs(suites, planners, seeds, league: str = "middle") -> list[TrialJob]:
+    """Every seed of every suite (:class:`~mirosot_sim.scenarios.suites.Suite` or name)
+    for every planner configuration."""
+    from mirosot_sim.scenarios.suites import load_suite
+
+    suites = [load_suite(s) if isinstance(s, str) else s for s in suites]
+    return [
+        TrialJob(s.name, s.overrides, s.label, p, seed, league)
+        for s in suites
+        for p in planners
+        for seed in seeds
+    ]
+
+
 _RUNNERS: dict[tuple, object] = {}  # per process: (suite, planner, league) -> SuiteRunner
 
 

@@ -137,6 +137,7 @@ class ResultStore:
         """Write every row atomically: a temporary file beside the target, then a rename."""
         self.path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=self.path.parent, prefix=".results-", suffix=".csv")
+        os.fchmod(fd, 0o644)  # mkstemp makes it private; results are for sharing
         try:
             with os.fdopen(fd, "w", newline="") as fh:
                 w = csv.writer(fh)
@@ -156,6 +157,7 @@ def write_text_atomic(path: str | Path, text: str) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}-")
+    os.fchmod(fd, 0o644)
     try:
         with os.fdopen(fd, "w") as fh:
             fh.write(text)

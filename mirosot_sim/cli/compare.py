@@ -6,7 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from mirosot_sim.batch.jobs import TrialJob
+from mirosot_sim.batch.jobs import trial_jobs
 from mirosot_sim.batch.plots import compare_plots
 from mirosot_sim.batch.records import ResultStore, TrialRecord, write_text_atomic
 from mirosot_sim.batch.spec import expand, parse_grid, parse_planners, parse_value
@@ -65,12 +65,7 @@ def run(args: argparse.Namespace) -> int:
     specs = parse_planners(args.planners)
     suites = parse_suites(args.suite)
     seeds = range(args.first_seed, args.first_seed + args.trials)
-    jobs = [
-        TrialJob(s.name, s.overrides, s.label, p, seed, args.league)
-        for s in suites
-        for p in specs
-        for seed in seeds
-    ]
+    jobs = trial_jobs(suites, specs, seeds, args.league)
     out = Path(args.out)
     store = ResultStore(out / "results.csv", TrialRecord)
     report, stopped = execute(jobs, store, args, "trials")

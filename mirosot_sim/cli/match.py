@@ -26,7 +26,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "or a comma list with one per robot).",
     )
     p.add_argument("--league", default="middle", help="league name or TOML path (default middle)")
-    p.add_argument("--blue", default="bezier_like", help="blue's planner (default bezier_like)")
+    p.add_argument(
+        "--blue",
+        default="bezier_like",
+        help="blue's planner (default bezier_like), with parameters of its own if wanted: "
+        "bezier_like:lam=-0.8",
+    )
     p.add_argument("--yellow", default="bezier", help="yellow's planner (default bezier)")
     p.add_argument(
         "--seconds",
@@ -131,12 +136,18 @@ def speed(result: MatchResult) -> str:
     return f"{result.real_time_factor:.1f}x" if result.wall_seconds > 0 else "-"
 
 
+def planner_label(result: MatchResult, team: str) -> str:
+    """The team's planner(s) and any parameters of its own: ``bezier_like:lam=-0.8``."""
+    params = result.extra.get("team_params", {}).get(team, {})
+    return result.planners[team] + "".join(f":{k}={v}" for k, v in params.items())
+
+
 def summary(result: MatchResult) -> str:
     """The score line, a per-team table and the referee's calls."""
     s = result.score
     head = (
-        f"{result.league} league  blue ({result.planners['blue']}) {s['blue']} - "
-        f"{s['yellow']} yellow ({result.planners['yellow']})  "
+        f"{result.league} league  blue ({planner_label(result, 'blue')}) {s['blue']} - "
+        f"{s['yellow']} yellow ({planner_label(result, 'yellow')})  "
         f"{clock(result.sim_seconds)} played in {result.wall_seconds:.1f} s "
         f"({speed(result)} real time), seed {result.seed}"
     )
@@ -146,7 +157,7 @@ def summary(result: MatchResult) -> str:
         rows.append(
             [
                 t,
-                result.planners[t],
+                planner_label(result, t),
                 st["goals"],
                 st["shots"],
                 f"{100 * st['possession']:.0f}%",

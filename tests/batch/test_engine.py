@@ -9,14 +9,14 @@ import math
 import pytest
 
 from mirosot_sim.batch.engine import Interrupted, run_batch
-from mirosot_sim.batch.jobs import TrialJob
+from mirosot_sim.batch.jobs import trial_jobs
 from mirosot_sim.batch.records import TIMING_FIELDS, ResultStore, TrialRecord
 from mirosot_sim.batch.spec import parse_planners
 from mirosot_sim.scenarios.suites import SuiteRunner
 
 
 def _jobs(seeds=range(4), planners="bezier_like,straight", suite="strike"):
-    return [TrialJob(suite, (), suite, p, s) for p in parse_planners(planners) for s in seeds]
+    return trial_jobs([suite], parse_planners(planners), seeds)
 
 
 def _store(tmp_path, name="results.csv"):

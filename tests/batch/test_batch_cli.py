@@ -1,0 +1,101 @@
+"""mirosot compare and mirosot tournament: outputs, resume, one-line errors with exit 2."""
+
+from __future__ import annotations
+
+import csv
+import re
+import tempfile
+from pathlib import Path
+
+import pytest
+
+from mirosot_sim.cli import main
+from mirosot_sim.match import Match
+from mirosot_sim.replay import load
+from mirosot_sim.replay.verify import verify
+from planners import list_planners
+
+PNG = b"\x89PNG\r\n\x1a\n"
+INTERVAL = re.compile(r"\d\.\d+ \[-?\d\.\d+, \d\.\d+\]")
+
+
+def _rows(path: Path) -> list[dict]:
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_compare_writes_results_a_summary_with_intervals_and_plots(tmp_path, capsys):
+    args = ["compare", "--planners", "bezier_like:lam=-1,0,straight", "--suite", "strike,pose"]
+    args += ["--trials", "3", "--workers", "1", "--out", str(tmp_path)]
+    assert main(args) == 0
+    rows = _rows(tmp_path / "results.csv")
+    assert len(rows) == 2 * 3 * 3
+    assert {r["planner"] for r in rows} == {
+        "bezier_like:lam=-1.0",
+        "bezier_like:lam=0.0",
+        "straight",
+    }
+    summary = (tmp_path / "summary.md").read_text()
+    assert "## Suite `strike`" in summary and "## Suite `pose`" in summary
+    assert "95 %" in summary and "parallel load: 1 trial(s)" in summary
+    table = [ln for ln in summary.splitlines() if ln.startswith("| `straight`")]
+    assert len(table) == 2 and all(len(INTERVAL.findall(ln)) >= 5 for ln in table)
+    for name in ("time_to_target", "success_rate", "clearance_cdf"):
+        assert (tmp_path / f"{name}.png").read_bytes()[:8] == PNG
+    assert "bezier_like:lam=-1.0" in capsys.readouterr().out
+
+    capsys.readouterr()
+    assert main([*args[:-4], "--trials", "4", "--workers", "1", "--out", str(tmp_path)]) == 0
+    err = capsys.readouterr().err
+    assert "18 trials to run" not in err and "6 trials to run (18 already done" in err
+    assert len(_rows(tmp_path / "results.csv")) == 24
+
+
+@pytest.mark.parametrize(
+    "args, words",
+    [
+        (["compare", "--planners", "bezier,warp_drive"], list_planners()),
+        (["compare", "--planners", "bezier_like:speed=3"], ["lam", "ahead_gain"]),
+        (["compare", "--suite", "slalom"], ["strike", "pose", "passage", "wall", "fig4"]),
+        (["tournament", "--planners", "apf,telepathy"], list_planners()),
+        (["tournament", "--planners", "straight:lam=1"], ["num_points"]),
+    ],
+)
+def test_an_unknown_planner_suite_or_parameter_exits_2_listing_the_valid_ones(
+    tmp_path, capsys, args, words
+):
+    assert main([*args, "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
+    assert all(w in err for w in words), err
+    assert not (tmp_path / "results.csv").exists()
+
+
+def test_tournament_plays_both_colours_per_seed_and_writes_the_table(tmp_path, capsys):
+    args = ["tournament", "--planners", "bezier_like:lam=-0.8,0.3", "--opponents", "straight"]
+    args += ["--seeds", "1", "--seconds", "2", "--league", "small", "--workers", "1"]
+    assert main([*args, "--out", str(tmp_path)]) == 0
+    rows = _rows(tmp_path / "results.csv")
+    pairs = {(r["a"], r["b"], r["a_colour"]) for r in rows}
+    assert pairs == {
+        (a, "straight", c)
+        for a in ("bezier_like:lam=-0.8", "bezier_like:lam=0.3")
+        for c in ("blue", "yellow")
+    }
+    summary = (tmp_path / "summary.md").read_text()
+    assert "| bezier_like:lam=0.3 | straight | 2 |" in summary
+    assert re.search(r"[+-]\d\.\d\d \[[+-]\d\.\d\d, [+-]\d\.\d\d\]", summary)
+    assert (tmp_path / "cross_table.png").read_bytes()[:8] == PNG
+    capsys.readouterr()
+    assert main([*args, "--out", str(tmp_path)]) == 0  # all played: nothing runs again
+    assert "0 games to run (4 already done" in capsys.readouterr().err
+
+
+def test_a_replay_of_two_configurations_of_one_planner_verifies():
+    match = Match.from_config(
+        "small", blue="bezier_like:lam=-0.8", yellow="bezier_like:lam=0.3", record=True
+    )
+    match.run(seconds=1)
+    path = Path(tempfile.mkdtemp()) / "m.mrsreplay"
+    match.recorder.save(path)
+    assert verify(load(path)).identical
