@@ -102,6 +102,12 @@ CASES = [
     # renderer (pygame) only when a render mode asks for it
     ("mirosot_sim.envs", ["mirosot_sim.cli", "pettingzoo", "pygame", "stable_baselines3"]),
     ("mirosot_sim.envs.parallel", ["mirosot_sim.cli", "pygame"]),
+    # batch comparison: no CLI; Ray only for its backend, matplotlib only for the figures
+    (
+        "mirosot_sim.batch.engine",
+        ["mirosot_sim.cli", "mirosot_sim.render", "pygame", "ray", "matplotlib"],
+    ),
+    ("mirosot_sim.scenarios.suites", ["mirosot_sim.cli", "mirosot_sim.batch", "ray"]),
 ]
 
 

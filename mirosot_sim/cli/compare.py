@@ -64,6 +64,8 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError(f"--first-seed must be >= 0, got {args.first_seed}")
     specs = parse_planners(args.planners)
     suites = parse_suites(args.suite)
+    for suite in suites:  # parameters no scene fits: refuse now, not once per trial
+        suite.scene(args.first_seed)
     seeds = range(args.first_seed, args.first_seed + args.trials)
     jobs = trial_jobs(suites, specs, seeds, args.league)
     out = Path(args.out)

@@ -26,6 +26,7 @@ from mirosot_sim.pitch import Pitch
 from mirosot_sim.scenarios.strike import _free
 
 GENERATORS = ("pose", "passage")
+TRIES = 1000  # draws before a scene that cannot fit (parameters too big) is refused
 
 
 @dataclass(frozen=True)
@@ -98,11 +99,13 @@ def pose_scene(seed: int, pitch: Pitch, suite: PoseSuite, robot_size: float = 0.
     rng = np.random.default_rng([seed, 11])
     hl, hw = pitch.half_length, pitch.half_width
     clear = _clear_r(robot_size)
-    while True:
+    for _ in range(TRIES):
         a = _free(rng, [], (-hl, -hw), (hl, hw), 0.0, pitch, clear)
         b = _free(rng, [a], (-hl, -hw), (hl, hw), suite.min_distance, pitch, clear + 0.02)
         if a is not None and b is not None:
             break
+    else:
+        raise ValueError(f"pose scene {seed}: no start and target {suite.min_distance} m apart fit")
     n = int(rng.integers(suite.min_others, suite.max_others + 1))
     taken = [a, b]
     others, wander = [], []
@@ -141,7 +144,7 @@ def passage_scene(
     rng = np.random.default_rng([seed, 13])
     hl, hw = pitch.half_length, pitch.half_width
     clear = _clear_r(robot_size)
-    while True:
+    for _ in range(TRIES):
         gap = rng.uniform(suite.min_gap, suite.max_gap)
         ang = rng.uniform(-math.pi, math.pi)
         u = np.array([math.cos(ang), math.sin(ang)])  # across the wall, start to target
@@ -158,6 +161,8 @@ def passage_scene(
         inside = all(pitch.wall_distance(p) >= clear for p in (*wall, start, target))
         if inside:
             break
+    else:
+        raise ValueError(f"passage scene {seed}: the wall and the way do not fit the pitch")
     heading = ang + rng.uniform(-0.5, 0.5)
     goal_heading = ang + rng.uniform(-0.5, 0.5)
     others = tuple((float(p[0]), float(p[1]), float(ang)) for p in wall)
@@ -177,7 +182,8 @@ def passage_scene(
 def _ball(rng, taken: list, pitch: Pitch) -> tuple[float, float]:
     """The ball at rest somewhere at least 0.3 m from everything placed."""
     hl, hw = pitch.half_length, pitch.half_width
-    while True:
+    for _ in range(TRIES):
         p = _free(rng, taken, (-hl, -hw), (hl, hw), 0.3, pitch, 0.1)
         if p is not None:
             return float(p[0]), float(p[1])
+    raise ValueError("no room for the ball 0.3 m from every robot and the target")

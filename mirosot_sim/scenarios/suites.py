@@ -144,11 +144,6 @@ def load_suite(name: str, overrides: dict[str, Any] | None = None) -> Suite:
     config = from_table(cls, table, path, "scenes.")
     given = tuple((overrides or {}).items())
     label = path.stem + "".join(f":{k}={v}" for k, v in given)
-    return Suite(
-        str(path) if path.parent != config_dir() / "scenarios" else path.stem,
-        generator,
-        family,
-        config,
-        label,
-        given,
-    )
+    # a shipped suite by its name, another by its path: what a worker loads it by again
+    shipped = path.parent == config_dir() / "scenarios"
+    return Suite(path.stem if shipped else str(path), generator, family, config, label, given)

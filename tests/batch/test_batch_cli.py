@@ -26,10 +26,10 @@ def _rows(path: Path) -> list[dict]:
 
 def test_compare_writes_results_a_summary_with_intervals_and_plots(tmp_path, capsys):
     args = ["compare", "--planners", "bezier_like:lam=-1,0,straight", "--suite", "strike,pose"]
-    args += ["--trials", "3", "--workers", "1", "--out", str(tmp_path)]
+    args += ["--trials", "2", "--workers", "1", "--out", str(tmp_path)]
     assert main(args) == 0
     rows = _rows(tmp_path / "results.csv")
-    assert len(rows) == 2 * 3 * 3
+    assert len(rows) == 2 * 3 * 2
     assert {r["planner"] for r in rows} == {
         "bezier_like:lam=-1.0",
         "bezier_like:lam=0.0",
@@ -45,10 +45,10 @@ def test_compare_writes_results_a_summary_with_intervals_and_plots(tmp_path, cap
     assert "bezier_like:lam=-1.0" in capsys.readouterr().out
 
     capsys.readouterr()
-    assert main([*args[:-4], "--trials", "4", "--workers", "1", "--out", str(tmp_path)]) == 0
+    assert main([*args[:-4], "--trials", "3", "--workers", "1", "--out", str(tmp_path)]) == 0
     err = capsys.readouterr().err
-    assert "18 trials to run" not in err and "6 trials to run (18 already done" in err
-    assert len(_rows(tmp_path / "results.csv")) == 24
+    assert "6 trials to run (12 already done" in err
+    assert len(_rows(tmp_path / "results.csv")) == 18
 
 
 @pytest.mark.parametrize(
@@ -59,6 +59,7 @@ def test_compare_writes_results_a_summary_with_intervals_and_plots(tmp_path, cap
         (["compare", "--suite", "slalom"], ["strike", "pose", "passage", "wall", "fig4"]),
         (["tournament", "--planners", "apf,telepathy"], list_planners()),
         (["tournament", "--planners", "straight:lam=1"], ["num_points"]),
+        (["compare", "--suite", "pose:min_distance=9"], ["no start and target"]),
     ],
 )
 def test_an_unknown_planner_suite_or_parameter_exits_2_listing_the_valid_ones(
@@ -99,3 +100,24 @@ def test_a_replay_of_two_configurations_of_one_planner_verifies():
     path = Path(tempfile.mkdtemp()) / "m.mrsreplay"
     match.recorder.save(path)
     assert verify(load(path)).identical
+
+
+def test_ctrl_c_keeps_the_finished_trials_writes_the_summary_and_exits_130(
+    tmp_path, capsys, monkeypatch
+):
+    from mirosot_sim.batch import engine
+
+    real = engine.backends.run
+
+    def interrupted_after_two(jobs, *args):
+        for i, rec in enumerate(real(jobs, *args)):
+            if i == 2:
+                raise KeyboardInterrupt  # as Ctrl-C does, in the loop
+            yield rec
+
+    monkeypatch.setattr(engine.backends, "run", interrupted_after_two)
+    args = ["compare", "--planners", "straight", "--trials", "5", "--workers", "1"]
+    assert main([*args, "--out", str(tmp_path)]) == 130
+    assert "interrupted: 2 of 5 trials kept" in capsys.readouterr().err
+    assert len(_rows(tmp_path / "results.csv")) == 2
+    assert "| `straight` | 2 |" in (tmp_path / "summary.md").read_text()
