@@ -94,7 +94,9 @@ def cross_table_plot(labels: Sequence[str], table: np.ndarray, out: Path) -> Pat
     for i in range(k):
         for j in range(k):
             if np.isfinite(table[i, j]):
-                ax.text(j, i, f"{table[i, j]:+.2f}", ha="center", va="center", fontsize=8)
+                dark = abs(table[i, j]) > lim / 2  # white on the deep colours
+                colour = "white" if dark else "black"
+                ax.text(j, i, f"{table[i, j]:+.2f}", ha="center", va="center", color=colour)
     ax.set_title("goal difference per game (row against column)")
     fig.colorbar(im, ax=ax, shrink=0.8)
     return _save(fig, out / "cross_table.png")
