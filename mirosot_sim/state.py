@@ -55,3 +55,54 @@ def robot_corners(robots: np.ndarray, size: float) -> np.ndarray:
     c, s = np.cos(robots[:, THETA]), np.sin(robots[:, THETA])
     rot = np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)  # (n, 2, 2)
     return robots[:, None, :2] + np.einsum("nij,kj->nki", rot, local)
+
+
+# the phases of the game a team is told of: a restart, from the referee's placement until the
+# ball is played (see GameState), or open play
+PHASES = ("kickoff", "free_ball", "penalty_kick", "goal_kick", "play")
+RESTARTS = PHASES[:-1]
+
+
+@dataclass(frozen=True)
+class GameState:
+    """Where the game stands, as the referee tells the teams.
+
+    ``phase``: one of :data:`PHASES`; ``team``: the team taking the restart (``None`` for a
+    free ball, which both contest, and in play); ``spot``: the restart spot (x, y) m where
+    the referee put the ball (``None`` in play); ``since``: the world time (s) the phase
+    began. A restart lasts until the ball is ``restart_distance_cm`` from its spot or for
+    ``restart_seconds`` at most (the league's ``[rules]``); then it is ``"play"``.
+    """
+
+    phase: str
+    team: str | None = None
+    spot: tuple[float, float] | None = None
+    since: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.phase not in PHASES:
+            raise ValueError(f"unknown game phase {self.phase!r}; phases are {', '.join(PHASES)}")
+        if self.team not in (None, *TEAMS):
+            raise ValueError(f"game state team must be 'blue', 'yellow' or None, got {self.team!r}")
+        contested = self.phase in ("free_ball", "play")
+        if contested != (self.team is None):
+            raise ValueError(
+                f"a {self.phase} game state has {'no' if contested else 'a'} team, got "
+                f"{self.team!r}"
+            )
+        if (self.phase == "play") != (self.spot is None):
+            raise ValueError(
+                f"a {self.phase} game state has {'no' if self.phase == 'play' else 'a'} spot"
+            )
+        if self.spot is not None:  # plain floats, whatever numpy scalars came in
+            object.__setattr__(self, "spot", (float(self.spot[0]), float(self.spot[1])))
+        object.__setattr__(self, "since", float(self.since))
+
+    @property
+    def restart(self) -> bool:
+        """True during a kick-off, free ball, penalty kick or goal kick."""
+        return self.phase != "play"
+
+    def takes(self, team: str) -> bool:
+        """True when ``team`` takes the current restart."""
+        return self.restart and self.team == team

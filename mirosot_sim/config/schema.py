@@ -82,10 +82,27 @@ class RulesConfig:
     halves: int = num(2, 1, 4)
     stalemate_seconds: float = num(10.0, 0.5, 120.0)  # ball held still this long: restart
     stalemate_radius_cm: float = num(5.0, 0.5, 50.0)  # "still": within this of where it was
-    crowding_seconds: float = num(1.0, 0.0, 30.0)  # two defenders in the goal area: penalty
+    # Law 8, counted by robot centres (the goal behind an area counts as part of it): more
+    # than goal_area_max_defenders of a team in its goal area for crowding_seconds, or more
+    # than penalty_area_max_defenders in its penalty area for penalty_area_crowding_seconds,
+    # is a penalty kick; more than goal_area_max_attackers of a team in the other's goal
+    # area for attacker_crowding_seconds is a goal kick for the defenders
+    crowding_seconds: float = num(1.0, 0.0, 30.0)
+    goal_area_max_defenders: int = num(1, 0, 11)
+    penalty_area_crowding_seconds: float = num(1.0, 0.0, 30.0)
+    penalty_area_max_defenders: int = num(3, 0, 11)
+    attacker_crowding_seconds: float = num(1.0, 0.0, 30.0)
+    goal_area_max_attackers: int = num(1, 0, 11)
     stuck_seconds: float = num(3.0, 0.5, 60.0)  # a robot pinned this long is separated
     stuck_radius_cm: float = num(1.0, 0.1, 20.0)  # "pinned": moved less than this
+    # a pinned robot this close to a ball held since before it was pinned is in a scrum:
+    # left for the free ball (Law 13), not separated
+    scrum_radius_cm: float = num(15.0, 0.0, 100.0)
     free_ball_robot_distance_cm: float = num(25.0, 5.0, 100.0)  # Law 13 placement
+    # a restart (kick-off, free ball, goal kick, penalty) lasts until the ball is this far
+    # from its spot, or for restart_seconds at most; then it is play (the teams' game state)
+    restart_distance_cm: float = num(5.0, 0.5, 100.0)
+    restart_seconds: float = num(5.0, 0.1, 120.0)
 
 
 Slots = tuple[tuple[float, float], ...]

@@ -7,5 +7,6 @@
 from mirosot_sim.referee.events import KINDS, Event
 from mirosot_sim.referee.placement import PlacementError, Placer
 from mirosot_sim.referee.referee import Referee
+from mirosot_sim.state import PHASES, GameState
 
-__all__ = ["KINDS", "Event", "PlacementError", "Placer", "Referee"]
+__all__ = ["KINDS", "PHASES", "Event", "GameState", "PlacementError", "Placer", "Referee"]

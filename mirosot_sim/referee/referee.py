@@ -6,17 +6,31 @@ motors). Per frame, in this order, at most one call:
 
 - goal (Law 10): the whole ball past a goal line inside the mouth; a kick-off follows;
 - end of a half (Law 5) at ``half_seconds * half``: ends swap, the other team kicks off;
-- penalty kick (Law 8): more than one robot of a team with its centre in its own goal area
-  (or in the goal behind it) for ``crowding_seconds``;
+- penalty kick (Law 8): more than ``goal_area_max_defenders`` robots of a team with their
+  centres in its own goal area (or in the goal behind it) for ``crowding_seconds``, or more
+  than ``penalty_area_max_defenders`` in its own penalty area (rectangle, arc or goal) for
+  ``penalty_area_crowding_seconds``;
+- goal kick: more than ``goal_area_max_attackers`` robots of a team in the other team's
+  goal area for ``attacker_crowding_seconds``;
 - free ball (Law 13) or goal kick: the ball within ``stalemate_radius_cm`` of one point for
   ``stalemate_seconds``, outside or inside a goal area;
 - separation: a robot with its wheels commanded that moved less than ``stuck_radius_cm``
-  for ``stuck_seconds`` while touching a robot or a wall (judged at about 10 Hz).
+  for ``stuck_seconds`` while touching a robot or a wall, where no law applies: not one
+  within ``scrum_radius_cm`` of a ball held (by the stalemate rule's measure) since before
+  the robot was pinned, which the free ball breaks up (judged at about 10 Hz).
+
+A restart places the ball and the robots its law names (and any in their way) and restarts
+the stalemate and area clocks, and the stuck clocks of the robots it placed only.
+
+The game state the teams are told (:attr:`Referee.game`, a
+:class:`~mirosot_sim.state.GameState`) is the restart from the referee's placement until the
+ball is ``restart_distance_cm`` from its spot (or ``restart_seconds`` have passed), then play.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 
 import numpy as np
 
@@ -24,7 +38,7 @@ from mirosot_sim.formation import formation_poses
 from mirosot_sim.referee import laws
 from mirosot_sim.referee.events import Event
 from mirosot_sim.referee.placement import Placer
-from mirosot_sim.state import TEAMS, WorldState
+from mirosot_sim.state import TEAMS, GameState, WorldState
 
 CM = 0.01
 _EPS = 1e-9  # s: clock comparisons (world time is frame * dt)
@@ -62,6 +76,14 @@ class Referee:
         self._stale_s = rules.stalemate_seconds
         self._stale_r2 = (rules.stalemate_radius_cm * CM) ** 2
         self._crowd_s = rules.crowding_seconds
+        self._crowd_max = rules.goal_area_max_defenders
+        self._pen_s = rules.penalty_area_crowding_seconds
+        self._pen_max = rules.penalty_area_max_defenders
+        self._att_s = rules.attacker_crowding_seconds
+        self._att_max = rules.goal_area_max_attackers
+        self._scrum_r2 = (rules.scrum_radius_cm * CM) ** 2
+        self._restart_r2 = (rules.restart_distance_cm * CM) ** 2
+        self._restart_s = rules.restart_seconds
         self._stuck_s = rules.stuck_seconds
         self._stuck_r2 = (rules.stuck_radius_cm * CM) ** 2
         self._gate = min(_GATE, rules.stuck_seconds / 2)
@@ -72,6 +94,12 @@ class Referee:
         self._goal_hw = pitch.goal_half_width
         self._area_x = pitch.half_length - pitch.goal_area_depth
         self._area_hw = pitch.goal_area_half_width
+        self._pen_front = pitch.half_length - pitch.penalty_area_depth
+        self._pen_hw = pitch.penalty_area_half_width
+        self._arc_depth = pitch.penalty_arc_depth
+        self._arc_half_width = pitch.penalty_arc_half_width
+        # as far from the goal line as the penalty area reaches (its arc included)
+        self._pen_reach = self._pen_front - max(pitch.penalty_arc_depth, 0.0)
         self.placer = Placer(
             pitch,
             robot_radius=spec.radius,
@@ -107,6 +135,11 @@ class Referee:
         return list(self._events)
 
     @property
+    def game(self) -> GameState:
+        """The game state now: the restart being taken, or play (see the module)."""
+        return self._game
+
+    @property
     def kicking_team(self) -> str | None:
         """The team that took the last kick-off or restart (None: a free ball, or none yet)."""
         return self._kicking
@@ -126,6 +159,7 @@ class Referee:
         self._finished = False
         self._events: list[Event] = []
         self._kicking: str | None = None
+        self._game = GameState("play", since=self.world.t)  # until start() kicks off
         self._first_kicker = "blue"
         self._own = np.ones(self._n)  # the side each robot defends
         self._update_own()
@@ -133,12 +167,14 @@ class Referee:
     def _update_own(self) -> None:
         self._own[: self._nb] = self._sides["blue"]
         self._own[self._nb :] = self._sides["yellow"]
+        self._own_list = self._own.tolist()
 
     def start(self) -> list[Event]:
         """The first-half kick-off: blue kicks off and defends -x. Clears the score and the
         log; touches the world only to place the ball and the robots for the kick-off."""
         self._reset_match()
         self._started = True
+        self._reset_timers()
         return self._kickoff(self._first_kicker, self.world.t)
 
     def update(self, state: WorldState | None = None) -> list[Event]:
@@ -153,6 +189,11 @@ class Referee:
         s = self.world.state() if state is None else state
         t = s.t
         bx, by, _, _ = s.ball.tolist()
+        game = self._game
+        if game.spot is not None:  # a restart: play once the ball has been played
+            dx, dy = bx - game.spot[0], by - game.spot[1]
+            if dx * dx + dy * dy >= self._restart_r2 or t - game.since >= self._restart_s - _EPS:
+                self._game = GameState("play", since=t)
         # Law 10: a goal
         if abs(bx) >= self._goal_x and abs(by) <= self._goal_hw:
             return self._goal(1 if bx > 0 else -1, t, bx, by)
@@ -163,18 +204,10 @@ class Referee:
         if n:
             rob = np.concatenate((s.robots["blue"], s.robots["yellow"]))
             xy = rob[:, :2]
-            # Law 8: more than one defender in its own goal area for too long (as
-            # laws.in_own_goal_area, inlined: the depth first, it is usually enough)
-            deep = xy[:, 0] * self._own >= self._area_x
-            inside = None
-            if np.count_nonzero(deep) > 1:
-                inside = deep & (np.abs(xy[:, 1]) <= self._area_hw)
-            if inside is not None and np.count_nonzero(inside) > 1:
-                out = self._crowding(inside, t)
-                if out:
-                    return out
-            else:
-                self._crowd_since["blue"] = self._crowd_since["yellow"] = None
+            # Law 8 and the attackers' goal kick: robots counted in areas
+            out = self._areas(xy, t, by)
+            if out:
+                return out
         # Law 13: a ball held still
         dx, dy = bx - self._stale_xy[0], by - self._stale_xy[1]
         if dx * dx + dy * dy > self._stale_r2:
@@ -198,14 +231,26 @@ class Referee:
 
     # --- timers --------------------------------------------------------------------------
 
-    def _reset_timers(self) -> None:
+    def _reset_timers(self, placed: Iterable[int] | None = None) -> None:
+        """Restart the ball's and the areas' clocks, and the stuck clocks of the robots
+        ``placed`` (None: all): a robot the restart left where it was stays as pinned as it
+        was (a restart elsewhere does not free it)."""
         s = self.world.state()
         t = s.t
         self._stale_xy = (float(s.ball[0]), float(s.ball[1]))
         self._stale_t = t
-        self._crowd_since: dict[str, float | None] = {"blue": None, "yellow": None}
-        self._anchor = s.all_robots()[:, :2].copy()
-        self._anchor_t = np.full(self._n, t)
+        # when each team began breaking each area law (None: it is not)
+        self._area_since: dict[str, dict[str, float | None]] = {
+            law: {"blue": None, "yellow": None} for law in ("goal_area", "penalty_area", "attack")
+        }
+        xy = s.all_robots()[:, :2]
+        if placed is None:
+            self._anchor = xy.copy()
+            self._anchor_t = np.full(self._n, t)
+            return
+        idx = np.fromiter(placed, dtype=np.intp)
+        self._anchor[idx] = xy[idx]
+        self._anchor_t[idx] = t
 
     def _emit(self, events: list[Event]) -> list[Event]:
         self._events.extend(events)
@@ -254,24 +299,70 @@ class Referee:
                 heading[o + i] = th
         self._restart(ball, priority, (), heading)
         self._kicking = team
+        self._game = GameState("kickoff", team, (0.0, 0.0), t)
         return self._emit([Event(t, "kickoff", team, 0.0, 0.0, f"half {self._half}")])
 
-    def _crowding(self, inside: np.ndarray, t: float) -> list[Event]:
-        counts = {"blue": int(np.count_nonzero(inside[: self._nb]))}
-        counts["yellow"] = int(np.count_nonzero(inside)) - counts["blue"]
-        for team in TEAMS:
-            if counts[team] <= 1:
-                self._crowd_since[team] = None
-                continue
-            if self._crowd_since[team] is None:
-                self._crowd_since[team] = t
-        for team in TEAMS:
-            since = self._crowd_since[team]
-            if since is not None and t - since >= self._crowd_s - _EPS:
-                return self._penalty(_other(team), self._sides[team], t, counts[team])
-        return []
+    def _area_counts(self, xy: np.ndarray) -> tuple[list[int], list[int], list[int]]:
+        """Per team [blue, yellow]: robot centres in its own goal area, in its own penalty
+        area (rectangle, arc, or the goal behind either) and in the other team's goal area.
+        As :func:`laws.in_own_goal_area` and :func:`laws.in_penalty_area_grown`, in plain
+        floats: ten robots cost less so than as arrays."""
+        goal_area, penalty_area, attack = [0, 0], [0, 0], [0, 0]
+        area_x, area_hw, reach = self._area_x, self._area_hw, self._pen_reach
+        front, pen_hw = self._pen_front, self._pen_hw
+        arc_d, arc_w = self._arc_depth, self._arc_half_width
+        nb = self._nb
+        for k, ((x, y), side) in enumerate(zip(xy.tolist(), self._own_list, strict=True)):
+            u = x * side  # towards its own goal
+            team = 0 if k < nb else 1
+            if u >= reach:
+                ay = abs(y)
+                if u >= front:
+                    if ay <= pen_hw:
+                        penalty_area[team] += 1
+                        if u >= area_x and ay <= area_hw:
+                            goal_area[team] += 1
+                elif arc_d > 0 and arc_w > 0:
+                    a, b = (front - u) / arc_d, y / arc_w
+                    if a * a + b * b <= 1.0:
+                        penalty_area[team] += 1
+            elif u <= -area_x and abs(y) <= area_hw:
+                attack[team] += 1
+        return goal_area, penalty_area, attack
 
-    def _penalty(self, attacker: str, side: int, t: float, crowd: int) -> list[Event]:
+    def _areas(self, xy: np.ndarray, t: float, by: float) -> list[Event]:
+        """Law 8 (penalty kicks) and the attackers' goal kick, from robot centres."""
+        goal_area, penalty_area, attack = self._area_counts(xy)
+        laws_now = (  # (law, robots in its area per team, most allowed, seconds)
+            ("goal_area", goal_area, self._crowd_max, self._crowd_s),
+            ("penalty_area", penalty_area, self._pen_max, self._pen_s),
+            ("attack", attack, self._att_max, self._att_s),
+        )
+        due = None
+        for law, counts, most, seconds in laws_now:
+            clocks = self._area_since[law]
+            for team, count in zip(TEAMS, counts, strict=True):
+                if count <= most:
+                    clocks[team] = None
+                    continue
+                since = clocks[team]
+                if since is None:
+                    since = clocks[team] = t
+                if due is None and t - since >= seconds - _EPS:
+                    due = (law, team, count)  # the first due, in the order of laws_now
+        if due is None:
+            return []
+        law, team, count = due
+        side = self._sides[team]
+        if law == "goal_area":
+            return self._penalty(_other(team), side, t, f"{count} {team} robots in their goal area")
+        if law == "penalty_area":
+            detail = f"{count} {team} robots in their penalty area"
+            return self._penalty(_other(team), side, t, detail)
+        detail = f"{count} {team} robots in {_other(team)}'s goal area"
+        return self._goal_kick(-side, t, by, detail)
+
+    def _penalty(self, attacker: str, side: int, t: float, detail: str) -> list[Event]:
         """Law 8: a penalty for ``attacker`` at the goal on ``side``."""
         pitch, placer = self.pitch, self.placer
         spot = pitch.penalty_spot(side)
@@ -304,18 +395,18 @@ class Referee:
             moves.append((j, target, away))
         self._restart(spot, priority, moves, heading)
         self._kicking = attacker
-        detail = f"{crowd} {defender} robots in their goal area"
+        self._game = GameState("penalty_kick", attacker, (spot[0], spot[1]), t)
         return self._emit([Event(t, "penalty_kick", attacker, spot[0], spot[1], detail)])
 
     def _stalemate(self, t: float, bx: float, by: float) -> list[Event]:
         side = laws.ball_goal_area_side(self.pitch, np.array([bx, by]))
         if side:
-            return self._goal_kick(side, t, by)
+            return self._goal_kick(side, t, by, "the ball held in the goal area")
         return self._free_ball(t, bx, by)
 
-    def _goal_kick(self, side: int, t: float, by: float) -> list[Event]:
-        """The defending team of the goal on ``side`` restarts from its goal area; the
-        attacking robots leave the penalty area."""
+    def _goal_kick(self, side: int, t: float, by: float, detail: str = "") -> list[Event]:
+        """The defending team of the goal on ``side`` restarts from its goal area, on the
+        side of the ball's ``by``; the attacking robots leave the penalty area."""
         defender = "blue" if self._sides["blue"] == side else "yellow"
         attacker = _other(defender)
         spot = laws.goal_kick_spot(self.pitch, side, by)
@@ -331,7 +422,8 @@ class Referee:
         moves = [(j, xy[j], outside) for j, k in zip(ids, inside, strict=True) if k]
         self._restart(spot, (), moves, {})
         self._kicking = defender
-        return self._emit([Event(t, "goal_kick", defender, spot[0], spot[1])])
+        self._game = GameState("goal_kick", defender, (spot[0], spot[1]), t)
+        return self._emit([Event(t, "goal_kick", defender, spot[0], spot[1], detail)])
 
     def _free_ball(self, t: float, bx: float, by: float) -> list[Event]:
         """Law 13: ball on the free-ball spot of its quarter; each team's robot nearest it
@@ -358,6 +450,7 @@ class Referee:
         moves = [(j, xy[j], clear) for j in range(self._n) if j not in takers and d2[j] < d * d]
         self._restart(spot, priority, moves, heading)
         self._kicking = None
+        self._game = GameState("free_ball", None, (spot[0], spot[1]), t)
         return self._emit([Event(t, "free_ball", None, spot[0], spot[1])])
 
     def _stuck(self, rob: np.ndarray, t: float) -> list[Event]:
@@ -369,14 +462,23 @@ class Referee:
         loose = cand & ~(near_robot | near_wall)
         self._anchor[loose] = xy[loose]
         self._anchor_t[loose] = t
-        due = np.flatnonzero(cand & ~loose & (age >= self._stuck_s - _EPS))
+        due = cand & ~loose & (age >= self._stuck_s - _EPS)
+        if not due.any():
+            return []
+        # a scrum at a held ball is Law 13's: left for the free ball, which comes at most
+        # stalemate_seconds after the robot was pinned (the ball was held since before)
+        ball = self.world.state().ball[:2]
+        d = xy - ball
+        scrum = (np.einsum("ij,ij->i", d, d) <= self._scrum_r2) & (
+            self._stale_t <= self._anchor_t + _EPS
+        )
+        due = np.flatnonzero(due & ~scrum)
         if not due.size:
             return []
         moves = []
         for i in due:
             step = laws.separation_direction(self.pitch, xy, int(i), self._size) * self._size
             moves.append((int(i), xy[i] + step, None))
-        ball = self.world.state().ball[:2]
         placed = self.placer.arrange(xy, ball, (), moves, bump=False)
         events = []
         for i in due:
@@ -408,4 +510,4 @@ class Referee:
             self.world.place_robot(
                 self._team_of[i], self._index_of[i], float(p[0]), float(p[1]), th
             )
-        self._reset_timers()
+        self._reset_timers(placed)

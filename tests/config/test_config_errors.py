@@ -82,6 +82,41 @@ CASES = [
         ["'pitch.penalty_area_depth_cm'", "goal_area_depth_cm"],
     ),
     ("not TOML", lambda t: t + "\n[[[\n", ["not valid TOML"]),
+    (
+        "fractional robot count in a law",
+        lambda t: edit(t, "penalty_area_max_defenders = 3", "penalty_area_max_defenders = 3.5"),
+        ["'rules.penalty_area_max_defenders'", "an integer in [0, 11]", "3.5"],
+    ),
+    (
+        "negative attackers allowed",
+        lambda t: edit(t, "goal_area_max_attackers = 1", "goal_area_max_attackers = -1"),
+        ["'rules.goal_area_max_attackers'", "[0, 11]", "-1"],
+    ),
+    (
+        "law time out of range",
+        lambda t: edit(t, "attacker_crowding_seconds = 1.0", "attacker_crowding_seconds = 99.0"),
+        ["'rules.attacker_crowding_seconds'", "[0, 30]", "99.0"],
+    ),
+    (
+        "negative scrum radius",
+        lambda t: edit(t, "scrum_radius_cm = 15.0", "scrum_radius_cm = -2.0"),
+        ["'rules.scrum_radius_cm'", "[0, 100]", "-2.0"],
+    ),
+    (
+        "restart time of zero",
+        lambda t: edit(t, "restart_seconds = 5.0", "restart_seconds = 0"),
+        ["'rules.restart_seconds'", "[0.1, 120]", "0"],
+    ),
+    (
+        "restart distance as text",
+        lambda t: edit(t, "restart_distance_cm = 5.0", 'restart_distance_cm = "far"'),
+        ["'rules.restart_distance_cm'", "'far'"],
+    ),
+    (
+        "a misspelt rule",
+        lambda t: edit(t, "[rules]\n", "[rules]\npenalty_area_seconds = 1.0\n"),
+        ["'rules.penalty_area_seconds'", "penalty_area_crowding_seconds"],
+    ),
 ]
 
 

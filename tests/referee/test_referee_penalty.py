@@ -69,11 +69,34 @@ def test_one_robot_in_the_goal_area_is_allowed(match):
     assert run(world, ref, world.league.rules.crowding_seconds + 1.0) == []
 
 
-def test_attackers_in_the_opponents_goal_area_are_not_crowding(match):
+def test_attackers_in_the_opponents_goal_area_are_no_penalty(match):
     world, ref = match()
     park_all(world)
-    crowd(world, "blue", 1, n=2)  # blue robots in yellow's goal area
-    assert run(world, ref, world.league.rules.crowding_seconds + 1.0) == []
+    crowd(world, "blue", 1, n=2)  # blue robots in yellow's goal area: a goal kick, if any
+    events = run(world, ref, world.league.rules.crowding_seconds + 1.0)
+    assert "penalty_kick" not in [e.kind for e in events]
+
+
+def test_the_crowding_time_is_the_configured_one_to_the_frame(match):
+    world, ref = match(crowding_seconds=0.75)
+    park_all(world)
+    crowd(world, "blue", -1)
+    dt = world.control_dt
+    # the first frame with both inside starts the clock: a frame short of the time, nothing
+    assert run(world, ref, 0.75 - dt) == []
+    (e,) = run(world, ref, 2 * dt)
+    assert (e.kind, e.team) == ("penalty_kick", "yellow")
+    assert "2 blue robots in their goal area" in e.detail
+
+
+def test_the_number_allowed_in_the_goal_area_is_configured(match):
+    world, ref = match(goal_area_max_defenders=2)
+    park_all(world)
+    crowd(world, "yellow", 1, n=2)
+    assert run(world, ref, world.league.rules.crowding_seconds + 0.5) == []
+    crowd(world, "yellow", 1, n=3)
+    events = run(world, ref, world.league.rules.crowding_seconds + 0.5)
+    assert [(e.kind, e.team) for e in events] == [("penalty_kick", "blue")]
 
 
 def test_leaving_the_goal_area_in_time_restarts_the_crowding_clock(match):

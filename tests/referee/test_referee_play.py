@@ -130,7 +130,7 @@ def test_every_restart_places_everyone_clear_on_random_crowded_scenes(league_nam
             attackers = world.state().robots["blue" if side > 0 else "yellow"][:, :2]
             assert not pitch.in_penalty_area(attackers, side).any()
         elif restart == "_penalty":
-            ref._penalty("yellow", -1, world.t, 2)
+            ref._penalty("yellow", -1, world.t, "a test")
             s = world.state()
             keeper, taker = s.robots["blue"][0], s.robots["yellow"]
             assert np.allclose(keeper[:2], [-hl, 0.0])

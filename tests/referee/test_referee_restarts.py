@@ -159,7 +159,7 @@ def test_restarts_with_a_team_of_none_and_a_team_of_one(league):
     assert e.kind == "free_ball"
     d = world.league.rules.free_ball_robot_distance_cm * CM
     np.testing.assert_allclose(world.state().robots["blue"][0, :2], [e.x - d, e.y])
-    ref._penalty("blue", 1, world.t, 2)
+    ref._penalty("blue", 1, world.t, "a test")
     ref._goal_kick(1, world.t, -0.1)
     ref._kickoff("yellow", world.t)
     assert_clear(world)

@@ -145,3 +145,106 @@ def test_a_parked_robot_pushed_into_a_wall_stays_and_the_pusher_is_separated(mat
     world.place_robot("blue", 3, 0.6, hw - size / 2 - 0.2, math.pi / 2)  # drives into it
     events, _ = drive(world, ref, rules.stuck_seconds + 1.5, {("blue", 3): (30.0, 30.0)})
     assert events and {(e.kind, e.team) for e in events} == {("separation", "blue")}
+
+
+def scrum(world, x: float = 0.3, y: float = 0.45) -> dict:
+    """A blue and a yellow robot pushing face to face, the ball wedged against both their
+    sides where they meet (so it is held, and each robot touches the other); the commands
+    that keep them pushing."""
+    half = world.robot.size / 2
+    world.place_robot("blue", 2, x - half - 0.001, y, 0.0)
+    world.place_robot("yellow", 2, x + half + 0.001, y, math.pi)
+    world.place_ball(x, y + half + world.ball_radius + 0.001)
+    return {("blue", 2): (30.0, 30.0), ("yellow", 2): (30.0, 30.0)}
+
+
+def test_a_scrum_holding_the_ball_is_a_free_ball_not_a_separation(match):
+    world, ref = match()
+    rules = world.league.rules
+    park_all(world)
+    placed_at = world.t
+    events, states = drive(world, ref, rules.stalemate_seconds + 0.5, scrum(world))
+    assert [(e.kind, e.team) for e in events] == [("free_ball", None)]
+    e = events[0]
+    assert rules.stalemate_seconds <= e.t - placed_at <= rules.stalemate_seconds + 0.05
+    # both robots were pinned (moving less than the stuck radius) for longer than the stuck
+    # time before the free ball, within the scrum radius of the ball, wheels commanded
+    before = [s for s in states if s.t < e.t - 1e-9]
+    nb = world.team_sizes["blue"]
+    for k in (2, nb + 2):
+        xy = np.array([s.all_robots()[k, :2] for s in before])
+        pinned = xy[-1] - xy[int(-rules.stuck_seconds * 2 / world.control_dt) :]
+        assert np.hypot(*pinned.T).max() < rules.stuck_radius_cm * CM
+        gap = np.hypot(*(xy[-1] - before[-1].ball[:2]))
+        assert gap <= rules.scrum_radius_cm * CM
+    ball = np.array([s.ball[:2] for s in before])
+    assert np.hypot(*(ball - ball[0]).T).max() < rules.stalemate_radius_cm * CM
+
+
+def test_with_no_scrum_radius_the_same_scrum_is_separated(match):
+    world, ref = match(scrum_radius_cm=0.0)
+    rules = world.league.rules
+    park_all(world)
+    placed_at = world.t
+    events, _ = drive(world, ref, rules.stuck_seconds + 1.0, scrum(world))
+    assert {(e.kind, e.team) for e in events} == {("separation", "blue"), ("separation", "yellow")}
+    assert all(rules.stuck_seconds <= e.t - placed_at <= rules.stuck_seconds + 0.6 for e in events)
+
+
+def test_a_robot_pinned_before_the_ball_came_to_rest_by_it_is_separated(match):
+    """The ball arrives at a robot already pinned against the wall: the robot was pinned
+    where no law applied, and the ball's stalemate clock started after it."""
+    world, ref = match()
+    rules = world.league.rules
+    park_all(world)
+    hw = world.pitch.half_width
+    world.place_robot("blue", 0, -0.3, hw - 0.25, math.pi / 2)  # facing the +y wall
+    cmds = {("blue", 0): (30.0, 30.0)}
+    events, states = drive(world, ref, 1.5, cmds)  # at the wall by now
+    assert events == []
+    x, y = states[-1].robots["blue"][0, :2]
+    world.place_ball(x + 0.06, y - 0.02)  # beside it, well within the scrum radius
+    events, _ = drive(world, ref, rules.stuck_seconds, cmds)
+    assert [(e.kind, e.team) for e in events] == [("separation", "blue")]
+
+
+def test_a_robot_pinned_outside_the_scrum_radius_of_a_held_ball_is_separated(match):
+    world, ref = match()
+    rules = world.league.rules
+    park_all(world)
+    hw = world.pitch.half_width
+    world.place_ball(-0.3, hw - 0.03 - rules.scrum_radius_cm * CM)  # at rest from now on
+    world.place_robot("blue", 0, -0.3 + 0.12, hw - 0.25, math.pi / 2)
+    events, states = drive(world, ref, rules.stuck_seconds + 2.0, {("blue", 0): (30.0, 30.0)})
+    assert [(e.kind, e.team) for e in events][:1] == [("separation", "blue")]
+    gap = np.hypot(*(states[-1].robots["blue"][0, :2] - states[-1].ball[:2]))
+    assert gap > rules.scrum_radius_cm * CM
+
+
+def test_a_pinned_robot_left_for_the_free_ball_is_separated_once_the_ball_moves(match):
+    world, ref = match(stalemate_seconds=20.0)
+    rules = world.league.rules
+    park_all(world)
+    cmds = scrum(world)
+    events, _ = drive(world, ref, rules.stuck_seconds + 1.0, cmds)
+    assert events == []  # a scrum at a held ball: left alone
+    world.place_ball(0.3, 0.2)  # the ball taken away: the robots are pinned on each other
+    events, _ = drive(world, ref, 0.3, cmds)
+    assert {(e.kind, e.team) for e in events} == {("separation", "blue"), ("separation", "yellow")}
+
+
+def test_a_restart_elsewhere_does_not_restart_a_pinned_robots_clock(match):
+    world, ref = match(stalemate_seconds=2.0)
+    rules = world.league.rules
+    park_all(world)
+    hw = world.pitch.half_width
+    world.place_ball(0.4, -0.3)  # at rest, far away: a free ball at 2 s, in the +x, -y quarter
+    world.place_robot("blue", 0, -0.6, hw - 0.12, math.pi / 2)  # facing the +y wall, near it
+    events, states = drive(world, ref, rules.stuck_seconds + 1.0, {("blue", 0): (30.0, 30.0)})
+    kinds = [(e.kind, e.team) for e in events]
+    assert kinds[0] == ("free_ball", None) and ("separation", "blue") in kinds
+    sep = next(e for e in events if e.kind == "separation")
+    rest = pinned_since(world, [s for s in states if s.t < sep.t - 1e-9], "blue", 0)
+    # the free ball at 2 s did not move it, nor restart its clock
+    assert rest < events[0].t < sep.t
+    assert rules.stuck_seconds - 0.1 <= sep.t - rest <= rules.stuck_seconds + 0.1
