@@ -1,4 +1,4 @@
-"""Benchmark a full headless match: all robots replanning at 60 Hz.
+"""Benchmark a full headless match: all robots replanning at 60 Hz, and what it played.
 
 Plays a whole match (default: the middle league, 5 a side, 2 x 5 min) and prints the
 wall time, the real-time factor and where the time went. The baseline, measured in the
@@ -6,8 +6,16 @@ same run, is the bare physics: the same world stepped for the same number of fra
 wheel commands held fixed (no planning, no referee), so the ratio says what the game
 logic costs on top of the physics.
 
+Beside the timing it prints what was played, as rates per 10 minutes of play (a full
+match) from the match's statistics (README, "Statistics per team"): goals (and own
+goals), penalty kicks, free balls, goal kicks, separations, robot-robot contact episodes
+per pair type (own-team pairs of both teams, opponent pairs once each) with their
+impulses (N·s), the share of planned paths that were not clear, and the field robots'
+seconds in their own goal area. With several seeds, each match is printed and then the
+mean rates over them.
+
     python scripts/bench_match.py [--league middle] [--blue bezier_like] [--yellow bezier]
-                                  [--seconds 600] [--seed 1]
+                                  [--seconds 600] [--seed 1 | --seeds 1,2,3,4,5]
 """
 
 from __future__ import annotations
@@ -17,28 +25,61 @@ import time
 
 import numpy as np
 
-from mirosot_sim.match import Match
+from mirosot_sim.match import Match, MatchResult
 from mirosot_sim.physics import World
 from planners import accel
 
+TEAMS = ("blue", "yellow")
+PER = 600.0  # s: rates are per 10 minutes of play
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    ap.add_argument("--league", default="middle")
-    ap.add_argument("--blue", default="bezier_like")
-    ap.add_argument("--yellow", default="bezier")
-    ap.add_argument("--seconds", type=float, default=None, help="default: full time")
-    ap.add_argument("--seed", type=int, default=1)
-    args = ap.parse_args()
 
-    match = Match.from_config(args.league, blue=args.blue, yellow=args.yellow, seed=args.seed)
+def rates(result: MatchResult) -> dict[str, float]:
+    """What the match played, per 10 minutes of play (shares as fractions)."""
+    st = result.stats
+    scale = PER / result.sim_seconds if result.sim_seconds > 0 else 0.0
+
+    def total(key: str) -> float:
+        return sum(st[t][key] for t in TEAMS)
+
+    paths = total("paths")
+    out = {
+        "goals": total("goals"),
+        "own goals": total("own_goals"),
+        "penalty kicks": total("penalties_conceded"),
+        "free balls": total("free_balls"),
+        "goal kicks": total("goal_kicks_awarded"),
+        "separations": total("separations"),
+        "own-team contacts": total("own_contacts"),
+        "opponent contacts": total("opponent_contacts"),
+        "own-team impulse N·s": total("own_contact_impulse"),
+        "opponent impulse N·s": total("opponent_contact_impulse"),
+        "in own goal area s": total("own_goal_area_s"),
+    }
+    out = {k: v * scale for k, v in out.items()}
+    out["not-clear paths"] = total("paths_not_clear") / paths if paths else 0.0
+    for t in TEAMS:
+        out[f"{t} penalties conceded"] = st[t]["penalties_conceded"] * scale
+        out[f"{t} not-clear paths"] = st[t]["not_clear_share"]
+        out[f"{t} in own goal area s"] = st[t]["own_goal_area_s"] * scale
+    return out
+
+
+def print_rates(r: dict[str, float], title: str) -> None:
+    print(f"  {title} (per 10 min of play; shares of all planned paths):")
+    for key, value in r.items():
+        text = f"{100 * value:6.1f} %" if "not-clear" in key else f"{value:8.1f}"
+        print(f"    {key:28s} {text}")
+
+
+def play(args: argparse.Namespace, seed: int) -> dict[str, float]:
+    match = Match.from_config(args.league, blue=args.blue, yellow=args.yellow, seed=seed)
     t0 = time.perf_counter()
     result = match.run(seconds=args.seconds)
     wall = time.perf_counter() - t0
     frames = match.world.frame
 
     world = World.from_config(args.league)
-    world.reset(seed=args.seed)
+    world.reset(seed=seed)
     world.set_all_wheel_speeds(np.tile([[30.0, 35.0]], (world.n_robots, 1)))
     t1 = time.perf_counter()
     for _ in range(frames):
@@ -51,7 +92,7 @@ def main() -> None:
     plan_s = sum(s["planner_us_per_replan"] * s["replans"] for s in result.stats.values()) / 1e6
     print(
         f"match: {result.league} {match.world.n_robots} robots, blue {args.blue} vs yellow "
-        f"{args.yellow}, seed {args.seed}, score {result.score['blue']}-{result.score['yellow']}"
+        f"{args.yellow}, seed {seed}, score {result.score['blue']}-{result.score['yellow']}"
     )
     print(
         f"  {result.sim_seconds:7.1f} s of play in {wall:6.2f} s wall: "
@@ -68,6 +109,31 @@ def main() -> None:
         f"yellow {plan_us['yellow']:.0f}"
     )
     print(f"  referee calls: {len(result.events)}")
+    r = rates(result)
+    print_rates(r, "played")
+    return r
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--league", default="middle")
+    ap.add_argument("--blue", default="bezier_like")
+    ap.add_argument("--yellow", default="bezier")
+    ap.add_argument("--seconds", type=float, default=None, help="default: full time")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument(
+        "--seeds",
+        default=None,
+        help="comma list of seeds, one match each, then the mean rates (overrides --seed)",
+    )
+    args = ap.parse_args()
+    seeds = [args.seed] if args.seeds is None else [int(s) for s in args.seeds.split(",")]
+
+    played = [play(args, seed) for seed in seeds]
+    if len(played) > 1:
+        mean = {k: float(np.mean([r[k] for r in played])) for k in played[0]}
+        print(f"mean over {len(played)} matches, seeds {','.join(map(str, seeds))}:")
+        print_rates(mean, "played")
     print(f"  kernels: {accel.describe()}")
 
 

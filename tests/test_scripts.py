@@ -44,8 +44,12 @@ def test_paper_figures_writes_four_pngs_and_the_table(tmp_path):
 def test_benchmarks_run(tmp_path):
     out = run(str(SCRIPTS / "bench_physics.py"), "--frames", "60", "--repeat", "1")
     assert "middle" in out and "x bare" in out
-    out = run(str(SCRIPTS / "bench_match.py"), "--league", "small", "--seconds", "2")
-    assert "x real time" in out and "bare physics" in out
+    out = run(
+        str(SCRIPTS / "bench_match.py"), "--league", "small", "--seconds", "1", "--seeds", "1,2"
+    )
+    assert "x real time" in out and "bare physics" in out and "mean over 2 matches" in out
+    assert "per 10 min of play" in out and "opponent contacts" in out
+    assert "not-clear paths" in out and "separations" in out
     out = run(
         str(SCRIPTS / "bench_render.py"), "--seconds", "1", "--frames", "20", "--widths", "200"
     )

@@ -20,7 +20,7 @@ from mirosot_sim.match.result import MatchResult
 from mirosot_sim.match.stats import StatsKeeper
 from mirosot_sim.physics import World
 from mirosot_sim.referee import Referee
-from mirosot_sim.state import TEAMS, WorldState
+from mirosot_sim.state import TEAMS, GameState, WorldState
 from mirosot_sim.team import Role, Team, drive, plan_teams
 from mirosot_sim.team.striking import strike_config
 from planners.warmup import warm_up
@@ -92,7 +92,12 @@ class Match:
         }
         self.controller = self.teams["blue"].controller  # same robots: one controller
         self.stats = StatsKeeper(
-            world.pitch, world.team_sizes, spec.size, spec.radius, world.ball_radius
+            world.pitch,
+            world.team_sizes,
+            spec.size,
+            spec.radius,
+            world.ball_radius,
+            world.control_dt,
         )
 
     def reset(self, seed: int | None = None) -> WorldState:
@@ -140,6 +145,12 @@ class Match:
     def finished(self) -> bool:
         return self.referee.finished
 
+    @property
+    def game(self) -> GameState:
+        """The referee's game state now (a restart being taken, or play); each team is told
+        it as ``team.game`` when it plans."""
+        return self.referee.game
+
     def _observe(self, s: WorldState) -> tuple[np.ndarray, np.ndarray]:
         """What the cameras report: every robot (N, 6) and the ball (4,), with noise."""
         robots, ball = s.all_robots().copy(), s.ball.copy()
@@ -174,7 +185,7 @@ class Match:
         teams = [self.teams[t] for t in playing]
         targets = {} if over is None else over.targets
         plans = [
-            team.prepare(*split[t], ball, ref.sides[t], targets.get(t))
+            team.prepare(*split[t], ball, ref.sides[t], targets.get(t), game=ref.game)
             for t, team in zip(playing, teams, strict=True)
         ]
         wheels = {}
@@ -195,10 +206,13 @@ class Match:
         world.set_all_wheel_speeds(setpoints)
         world.step(1)
         after = world.state()
-        self.stats.update(before, after, ref.sides)
+        self.stats.update(
+            before, after, ref.sides, world.contacts, {t: self.teams[t].last for t in TEAMS}
+        )
         events = ref.update(after)
         if events:
             world.set_score(ref.score)
+            self.stats.called(events, ref.sides)
         if self.recorder is not None:
             self.recorder.capture(self, events)
         self.wall_seconds += time.perf_counter() - t0

@@ -11,6 +11,7 @@ import numpy as np
 
 from mirosot_sim.physics.drive import RobotSpec
 from mirosot_sim.pitch import Pitch
+from mirosot_sim.state import GameState
 from mirosot_sim.team.roles import Role, RoleKeeper, time_to_ball
 from mirosot_sim.team.striking import FIELD_MARGIN
 from mirosot_sim.team.tactics import Tactics
@@ -112,6 +113,7 @@ class Team:
         self.turn_rate = 2 * robot.max_speed / robot.axle_length
         self.clock = PlannerClock()
         self.last: TeamPlan | None = None
+        self.game: GameState | None = None
         self._stalled = [0] * n  # frames each robot has been blocked short of its target
         self._backing = [0] * n  # frames left of backing off
         self._back_to: dict[int, tuple[float, float, float]] = {}  # where each backs off to
@@ -173,6 +175,8 @@ class Team:
         ball: np.ndarray,
         side: int,
         targets: tuple[np.ndarray, np.ndarray] | None = None,
+        *,
+        game: GameState | None = None,
     ) -> TeamPlan:
         """Roles, targets and the planning requests (not yet planned) from the observed
         (n, 6) own robots, (m, 6) other robots and the ball [x, y, vx, vy].
@@ -180,6 +184,7 @@ class Team:
         ``targets``: robot indices (k,) and (k, 4) [x, y, θ, arrival speed] that replace
         what the tactics chose for those robots (an agent's orders), planned as any other.
         """
+        self.game = game  # the referee's game state (restart or play), for the tactics
         n = self.n
         if n == 0:
             plan = TeamPlan(

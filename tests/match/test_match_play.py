@@ -3,15 +3,16 @@
 from __future__ import annotations
 
 import copy
+from dataclasses import dataclass
 
 import numpy as np
 import pytest
 
 from mirosot_sim.match import Match
+from mirosot_sim.referee import laws
+from mirosot_sim.team.roles import Role
 
 SEEDS = range(10)
-PINNED_S = 10.0  # no robot may stay pinned longer than this without the referee acting
-RESTARTS = {"kickoff", "free_ball", "goal_kick", "penalty_kick", "separation", "half_time"}
 
 
 def test_from_anywhere_the_striker_reaches_a_loose_ball_within_5_s():
@@ -50,63 +51,127 @@ def test_from_kick_off_the_striker_reaches_the_ball_within_5_s():
     assert reached >= 9
 
 
+@dataclass
+class Played:
+    """A played match and its per-frame traces, taken after each step (the referee's
+    placements included): robot centres (F, N, 2), the ball (F, 2), the largest wheel
+    set-point of each robot (F, N) and each team's roles (F, N) as planned for the step."""
+
+    match: Match
+    result: object
+    robots: np.ndarray
+    ball: np.ndarray
+    effort: np.ndarray
+    roles: np.ndarray
+
+
 @pytest.fixture(scope="module")
 def matches():
-    """Ten 2-minute 5-a-side matches, bezier_like against straight, with position traces."""
+    """Ten 2-minute 5-a-side matches, bezier_like against straight, with traces."""
     out = []
     for seed in SEEDS:
         match = Match.from_config("middle", blue="bezier_like", yellow="straight", seed=seed)
         w = match.world
-        trace, effort, restart_frames = [], [], []
-        for frame in range(int(120.0 / w.control_dt)):
-            events = match.step()
+        robots, ball, effort, roles = [], [], [], []
+        for _ in range(int(120.0 / w.control_dt)):
+            match.step()
             s = w.state()
-            trace.append(s.all_robots()[:, :2].copy())
+            robots.append(s.all_robots()[:, :2].copy())
+            ball.append(s.ball[:2].copy())
             cmd = np.concatenate([s.commands["blue"], s.commands["yellow"]])
             effort.append(np.abs(cmd).max(axis=1))
-            if any(e.kind in RESTARTS for e in events):
-                restart_frames.append(frame)
+            roles.append([int(r) for t in ("blue", "yellow") for r in match.teams[t].last.roles])
         out.append(
-            (match.result(), np.array(trace), np.array(effort), restart_frames, w.control_dt)
+            Played(
+                match,
+                match.result(),
+                np.array(robots),
+                np.array(ball),
+                np.array(effort),
+                np.array(roles),
+            )  # fmt: skip
         )
     return out
 
 
 def test_goals_are_scored(matches):
-    goals = sum(r.score["blue"] + r.score["yellow"] for r, *_ in matches)
-    print("goals per seed:", [(r.score["blue"], r.score["yellow"]) for r, *_ in matches])
+    results = [m.result for m in matches]
+    goals = sum(r.score["blue"] + r.score["yellow"] for r in results)
+    print("goals per seed:", [(r.score["blue"], r.score["yellow"]) for r in results])
     assert goals > 0
-    for result, *_ in matches:
+    for result in results:
         kinds = [e["kind"] for e in result.events]
         assert kinds.count("goal") == result.score["blue"] + result.score["yellow"]
         assert result.stats["blue"]["goals"] == result.score["blue"]
         assert result.sim_seconds == pytest.approx(120.0)
 
 
-def test_no_robot_stays_pinned_without_the_referee_acting(matches):
-    """Pinned: driven (wheels commanded over 5 rad/s throughout) yet moving under 1 cm in
-    10 s. Every such window must hold a referee restart or separation."""
-    for result, trace, effort, restarts, dt in matches:
-        window = int(PINNED_S / dt)
-        restarts = np.array(restarts + [10**9])
-        for f in range(window, len(trace), 30):
+def test_no_robot_stays_pinned_longer_than_the_free_ball_time(matches):
+    """Pinned: driven (a wheel set-point over 5 rad/s in every frame) yet moving under the
+    stuck radius. The referee frees a pinned robot by a separation within the stuck time,
+    or, in a scrum at a held ball, by the free ball that comes within the stalemate time of
+    its being pinned; a robot it places has its motors stopped, so it is not driven in that
+    frame. No excuse for a restart elsewhere."""
+    for m in matches:
+        rules, dt = m.match.world.league.rules, m.match.world.control_dt
+        window = int(round((rules.stalemate_seconds + 0.5) / dt))
+        radius = rules.stuck_radius_cm / 100
+        trace, effort = m.robots, m.effort
+        for f in range(window, len(trace), 15):
             moved = np.hypot(*(trace[f] - trace[f - window]).T)
-            driven = effort[f - window : f].min(axis=0) > 5.0
-            pinned = (moved < 0.01) & driven
-            if pinned.any():
-                acted = ((restarts > f - window) & (restarts <= f)).any()
-                assert acted, (result.seed, f * dt, np.flatnonzero(pinned))
+            driven = effort[f - window : f + 1].min(axis=0) > 5.0
+            pinned = np.flatnonzero((moved < radius) & driven)
+            assert not pinned.size, (m.result.seed, f * dt, pinned)
 
 
-def test_statistics_add_up(matches):
-    for result, *_ in matches:
-        for team in ("blue", "yellow"):
-            st = result.stats[team]
-            assert 0.0 <= st["possession"] <= 1.0
-            assert st["distance_m"] > 5.0  # everyone plays
-            assert st["planner_us_per_replan"] > 0 and st["replans"] == 5 * 7200
-        total = result.stats["blue"]["possession"] + result.stats["yellow"]["possession"]
-        assert total == pytest.approx(1.0)
+def test_statistics_are_what_the_match_did(matches):
+    """Each figure against the traces, the referee's log or the configured robot."""
+    for m in matches:
+        result, w = m.result, m.match.world
+        seconds, dt = result.sim_seconds, w.control_dt
+        nb = w.team_sizes["blue"]
+        kinds = [(e["kind"], e["team"]) for e in result.events]
+        for k, team in enumerate(("blue", "yellow")):
+            st, other = result.stats[team], ("yellow", "blue")[k]
+            n = w.team_sizes[team]
+            rows = slice(0, nb) if team == "blue" else slice(nb, None)
+            # every robot planned one path a frame, and each was counted once
+            assert st["replans"] == st["paths"] == n * round(seconds / dt)
+            assert 0 <= st["paths_not_clear"] <= st["paths"]
+            assert st["not_clear_share"] == st["paths_not_clear"] / st["paths"]
+            # no robot outruns its wheels; a team that plays moves at a tenth of that at least
+            top = n * w.robot.max_speed * seconds
+            assert 0.1 * top < st["distance_m"] < top
+            # the referee's calls, per team
+            assert st["penalties_conceded"] == kinds.count(("penalty_kick", other))
+            assert st["separations"] == kinds.count(("separation", team))
+            assert st["goal_kicks_awarded"] == kinds.count(("goal_kick", team))
+            assert st["goal_kicks_conceded"] == kinds.count(("goal_kick", other))
+            assert 0 <= st["own_goals"] <= result.score[other]
+            # field robots' time in their own goal area, from the traces (the stats count
+            # each frame before the referee's placements, the traces after: restarts apart)
+            base = -1 if team == "blue" else 1  # the goal it defends in the first half
+            t = (np.arange(len(m.robots)) + 1) * dt
+            own = np.where(t < w.league.rules.half_seconds - 1e-9, base, -base)
+            xy = m.robots[:, rows]
+            area = laws.in_own_goal_area(w.pitch, xy.reshape(-1, 2), np.repeat(own, n)).reshape(
+                xy.shape[:2]
+            )
+            field = m.roles[:, rows] != int(Role.GOALKEEPER)
+            expect = np.count_nonzero(area & field) * dt
+            restarts = sum(1 for kind, _ in kinds if kind != "separation")
+            assert abs(st["own_goal_area_s"] - expect) <= restarts * n * dt + 1e-9
+        # the free balls are shared out by the half they were called in
+        free = sum(result.stats[t]["free_balls"] for t in ("blue", "yellow"))
+        assert free == kinds.count(("free_ball", None))
+        # possession from the traces: the team of the robot nearest the ball, when it is
+        # within reach (again the stats' frames are before placements: restarts apart)
+        reach = w.robot.radius + w.ball_radius + 0.02
+        gap = np.hypot(*(m.robots - m.ball[:, None, :]).transpose(2, 0, 1))
+        near = gap.argmin(axis=1)
+        held = gap.min(axis=1) < reach
+        blue = np.count_nonzero(held & (near < nb)) / max(np.count_nonzero(held), 1)
+        assert result.stats["blue"]["possession"] == pytest.approx(blue, abs=0.02)
 
 
 def test_the_same_seed_gives_the_same_result_and_event_log():

@@ -10,6 +10,7 @@ from conftest import forward_speed, side_slip
 
 from mirosot_sim import World
 from mirosot_sim.config import GRAVITY, load_league
+from mirosot_sim.state import wrap_angle
 
 
 @pytest.mark.parametrize("omega", [10.0, 40.0, 79.0, -50.0])
@@ -89,17 +90,28 @@ def test_side_slip_stays_below_one_percent_in_free_motion(solo):
 
 
 def test_spinning_in_place_keeps_the_centre_put(solo):
+    """Wheels at ±max: the body turns at r·2ω_max/L (eq. 8), as measured by its heading
+    over five turns, and its centre drifts under 5 mm a turn."""
     spec = solo.robot
     solo.place_robot("blue", 0, 0.2, -0.1, 0.0)
     m = spec.max_wheel_speed
     solo.set_wheel_speeds("blue", 0, -m, m)
     omega = spec.wheel_radius * 2 * m / spec.axle_length
-    frames = int(round(5 * 2 * np.pi / omega * 60))
-    solo.step(frames)
-    row = solo.state().robots["blue"][0]
-    turns = abs(row[5]) * 0 + frames / 60 * omega / (2 * np.pi)
-    drift = float(np.hypot(row[0] - 0.2, row[1] + 0.1))
+    solo.step(30)  # past the motors' spin-up
+    start = solo.state().robots["blue"][0].copy()
+    frames = int(round(5 * 2 * np.pi / omega / solo.control_dt))
+    turned, prev = 0.0, start[2]
+    for _ in range(frames):
+        solo.step(1)
+        row = solo.state().robots["blue"][0]
+        turned += wrap_angle(row[2] - prev)  # the heading's own steps, unwrapped
+        prev = row[2]
+    seconds = frames * solo.control_dt
+    assert turned / seconds == pytest.approx(omega, rel=0.03)
     assert row[5] == pytest.approx(omega, rel=0.03)
+    turns = turned / (2 * np.pi)
+    assert turns > 4.8
+    drift = float(np.hypot(row[0] - start[0], row[1] - start[1]))
     assert drift / turns < 0.005
 
 
