@@ -45,6 +45,7 @@ def rates(result: MatchResult) -> dict[str, float]:
     out = {
         "goals": total("goals"),
         "own goals": total("own_goals"),
+        "  of which the keeper's": total("own_goals_keeper"),
         "penalty kicks": total("penalties_conceded"),
         "free balls": total("free_balls"),
         "goal kicks": total("goal_kicks_awarded"),

@@ -36,6 +36,7 @@ class TeamStats:
 
     goals: int = 0
     own_goals: int = 0  # goals it conceded with the ball last touched by one of its robots
+    own_goals_keeper: int = 0  # of those, the ball last touched by its goalkeeper
     shots: int = 0  # kicks whose line runs into the opponent's goal mouth
     possession: float = 0.0  # share of the frames in which either team had the ball
     distance_m: float = 0.0  # travelled by all its robots
@@ -89,6 +90,7 @@ class StatsKeeper:
         self.last_touch: int | None = None  # robot (blue first) that touched the ball last
         self._area_x = pitch.half_length - pitch.goal_area_depth
         self._area_hw = pitch.goal_area_half_width
+        self._roles: dict[str, list] = {}  # each team's roles as last planned
         self._own_key: tuple[int, int] | None = None
         self._own = np.zeros(len(self._owner))
         self._keepers: dict[str, np.ndarray] = {  # no plan: the roles' layout
@@ -111,6 +113,10 @@ class StatsKeeper:
             self._contacts(contacts, a)
         if plans is not None:
             self._plans(plans)
+            for team in TEAMS:
+                plan = plans.get(team)
+                if plan is not None and len(plan.roles) == self._sizes[team]:
+                    self._roles[team] = plan.roles
         if len(b) == 0:
             return
         bx, by = b[:, 0], b[:, 1]
@@ -235,11 +241,11 @@ class StatsKeeper:
         for e in events:
             kind, team = e.kind, e.team
             if kind == "goal":
-                conceded = _other(team)
-                if self.last_touch is not None and TEAMS[self._owner_of[self.last_touch]] == (
-                    conceded
-                ):
-                    self.teams[conceded].own_goals += 1
+                conceded, last = _other(team), self.last_touch
+                if last is not None and TEAMS[self._owner_of[last]] == conceded:
+                    st = self.teams[conceded]
+                    st.own_goals += 1
+                    st.own_goals_keeper += int(self._is_keeper(conceded, last))
             elif kind == "penalty_kick":
                 self.teams[_other(team)].penalties_conceded += 1
             elif kind == "goal_kick":
@@ -254,6 +260,15 @@ class StatsKeeper:
             if kind in ("kickoff", "free_ball", "goal_kick", "penalty_kick"):
                 self.last_touch = None  # the ball placed: nobody has touched it since
                 self._on_ball.clear()
+
+    def _is_keeper(self, team: str, robot: int) -> bool:
+        """Whether ``robot`` (blue first) played goalkeeper in its team's last plan (or by
+        the roles' layout, without one)."""
+        i = robot - (0 if team == "blue" else self._sizes["blue"])
+        roles = self._roles.get(team)
+        if roles is not None:
+            return roles[i] == Role.GOALKEEPER
+        return bool(self._keepers[team][i])
 
     def finish(self, goals: dict[str, int], clocks: dict[str, tuple[float, int]]) -> dict:
         """Final per-team statistics as plain dicts."""

@@ -147,7 +147,7 @@ def test_statistics_are_what_the_match_did(matches):
             assert st["separations"] == kinds.count(("separation", team))
             assert st["goal_kicks_awarded"] == kinds.count(("goal_kick", team))
             assert st["goal_kicks_conceded"] == kinds.count(("goal_kick", other))
-            assert 0 <= st["own_goals"] <= result.score[other]
+            assert 0 <= st["own_goals_keeper"] <= st["own_goals"] <= result.score[other]
             # field robots' time in their own goal area, from the traces (the stats count
             # each frame before the referee's placements, the traces after: restarts apart)
             base = -1 if team == "blue" else 1  # the goal it defends in the first half

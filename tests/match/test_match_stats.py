@@ -170,18 +170,19 @@ def test_the_referees_calls_are_charged_to_the_teams():
     assert (b.free_balls, y.free_balls) == (2, 2)  # after half time: +x is blue's half
 
 
-@pytest.mark.parametrize("pusher", ["blue", "yellow"])
-def test_a_goal_off_the_conceding_teams_robot_is_its_own_goal(pusher):
-    """A robot drives the ball into blue's goal (-x): blue's own goal when it is blue's."""
-    match = Match.from_config("middle", blue_size=1, yellow_size=1, seed=0)
+@pytest.mark.parametrize("pusher,robot", [("blue", 0), ("blue", 1), ("yellow", 1)])
+def test_a_goal_off_the_conceding_teams_robot_is_its_own_goal(pusher, robot):
+    """A robot drives the ball into blue's goal (-x): blue's own goal when it is blue's, and
+    its keeper's (robot 0 by the roles' layout) when it is the keeper."""
+    match = Match.from_config("middle", blue_size=2, yellow_size=2, seed=0)
     w = match.world
     hl = w.pitch.half_length
-    w.place_robot("yellow" if pusher == "blue" else "blue", 0, 0.5, 0.6, 0.0)
+    for k, (team, i) in enumerate((t, i) for t in ("blue", "yellow") for i in range(2)):
+        w.place_robot(team, i, 0.2 + 0.2 * k, 0.6, 0.0)  # out of the way
     w.place_ball(-hl + 0.25, 0.0)
-    w.place_robot(pusher, 0, -hl + 0.25 + w.robot.size / 2 + w.ball_radius + 0.01, 0.0, 0.0)
-    drive = {(pusher, 0): WheelCommand(-40.0, -40.0)}  # backwards, towards -x
-    other = "yellow" if pusher == "blue" else "blue"
-    drive[(other, 0)] = WheelCommand(0.0, 0.0)
+    w.place_robot(pusher, robot, -hl + 0.25 + w.robot.size / 2 + w.ball_radius + 0.01, 0.0, 0.0)
+    drive = {(t, i): WheelCommand(0.0, 0.0) for t in ("blue", "yellow") for i in range(2)}
+    drive[(pusher, robot)] = WheelCommand(-40.0, -40.0)  # backwards, towards -x
     goal = []
     for _ in range(120):
         goal = [e for e in match.step(drive) if e.kind == "goal"]
@@ -189,6 +190,8 @@ def test_a_goal_off_the_conceding_teams_robot_is_its_own_goal(pusher):
             break
     assert goal and goal[0].team == "yellow"
     stats = match.result().stats
-    assert stats["blue"]["own_goals"] == (1 if pusher == "blue" else 0)
-    assert stats["yellow"]["own_goals"] == 0
+    own = pusher == "blue"
+    assert stats["blue"]["own_goals"] == int(own)
+    assert stats["blue"]["own_goals_keeper"] == int(own and robot == 0)
+    assert stats["yellow"]["own_goals"] == stats["yellow"]["own_goals_keeper"] == 0
     assert stats["blue"]["goals"] == 0 and stats["yellow"]["goals"] == 1
