@@ -11,6 +11,7 @@ import numpy as np
 
 from mirosot_sim.physics.drive import RobotSpec
 from mirosot_sim.pitch import Pitch
+from mirosot_sim.state import GameState
 from mirosot_sim.team.roles import Role, RoleKeeper, time_to_ball
 from mirosot_sim.team.striking import FIELD_MARGIN
 from mirosot_sim.team.tactics import Tactics
@@ -113,6 +114,7 @@ class Team:
         self.clock = PlannerClock()
         self.last: TeamPlan | None = None
         self._flipped = [False] * n  # whether each robot's standing target is turned round
+        self.game: GameState | None = None
         self._stalled = [0] * n  # frames each robot has been blocked short of its target
         self._backing = [0] * n  # frames left of backing off
         self._back_to: dict[int, tuple[float, float, float]] = {}  # where each backs off to
@@ -186,17 +188,21 @@ class Team:
     # an opponent this close (m, centres) to the ball contests it
     CONTEST = 0.10
 
-    def _contest(self, obstacles, others, ball, run_in) -> np.ndarray:
+    def _contest(self, obstacles, others, ball, run_in, side: int) -> np.ndarray:
         """(n,) how many of each robot's last obstacles it may touch at its goal: the
         ball, and for a robot striking it the opponents at the ball (moved just before
-        it), which it may push to play it; never a team mate (in place on
-        ``obstacles``)."""
+        it), which it may push to play it; never a team mate, nor a robot in the other
+        team's goal area (its keeper: charging it is a foul). In place on ``obstacles``."""
         touch = np.ones(self.n, dtype=np.intp)
         m = len(others)
         if m == 0 or not (run_in > 0.0).any():
             return touch
+        p = self._pitch
+        keeper = (-side * others[:, 0] >= p.half_length - p.goal_area_depth) & (
+            np.abs(others[:, 1]) <= p.goal_area_half_width
+        )
         near = np.flatnonzero(
-            np.hypot(others[:, 0] - ball[0], others[:, 1] - ball[1]) < self.CONTEST
+            (np.hypot(others[:, 0] - ball[0], others[:, 1] - ball[1]) < self.CONTEST) & ~keeper
         )
         if near.size == 0:
             return touch
@@ -226,6 +232,8 @@ class Team:
         ball: np.ndarray,
         side: int,
         targets: tuple[np.ndarray, np.ndarray] | None = None,
+        *,
+        game: GameState | None = None,
     ) -> TeamPlan:
         """Roles, targets and the planning requests (not yet planned) from the observed
         (n, 6) own robots, (m, 6) other robots and the ball [x, y, vx, vy].
@@ -233,6 +241,7 @@ class Team:
         ``targets``: robot indices (k,) and (k, 4) [x, y, θ, arrival speed] that replace
         what the tactics chose for those robots (an agent's orders), planned as any other.
         """
+        self.game = game  # the referee's game state (restart or play), for the tactics
         n = self.n
         if n == 0:
             plan = TeamPlan(
@@ -267,7 +276,7 @@ class Team:
         obstacles = np.empty((n, robots, 2))
         obstacles[:, : robots - 1] = everyone[self._others(robots)]  # all robots but oneself
         obstacles[:, robots - 1] = ball[:2]
-        touch = self._contest(obstacles, others, ball, run_in)
+        touch = self._contest(obstacles, others, ball, run_in, side)
         # field robots keep out of their own goal area (a second robot in it is a penalty
         # kick); the keeper may go in
         keep = np.array([0 if r == Role.GOALKEEPER or n == 1 else side for r in roles], np.intp)
