@@ -41,7 +41,7 @@ class ClearanceConfig:
 
     robot_radius: float = 0.053
     obstacle_radius: float = 0.053
-    margin: float = 0.015
+    margin: float = 0.045  # m: at 1.5 cm robots shoved in every scrum (README, "Matches")
     field_half_length: float = 0.0
     field_half_width: float = 0.0
     field_corner: float = 0.0

@@ -566,7 +566,7 @@ def plan(
                     d2x += cx[j] * E2[j, i]
                     d2y += cy[j] * E2[j, i]
             sp2 = d1x * d1x + d1y * d1y
-            curv[b, i] = (d1x * d2y - d1y * d2x) / (sp2 * math.sqrt(sp2)) if sp2 > 1e-200 else 0.0
+            curv[b, i] = (d1x * d2y - d1y * d2x) / (sp2 * math.sqrt(sp2)) if sp2 >= 1e-24 else 0.0
             tx, ty = (d2x, d2y) if sp2 < 1e-24 else (d1x, d1y)
             heading[b, i] = gth if math.hypot(tx, ty) < 1e-12 else math.atan2(ty, tx)
             points[b, i, 0], points[b, i, 1] = px[i], py[i]

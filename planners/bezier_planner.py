@@ -345,7 +345,8 @@ def plan_one(
         d1 = d2v = np.zeros((m, 2))
     sp2 = (d1 * d1).sum(1)
     cross = d1[:, 0] * d2v[:, 1] - d1[:, 1] * d2v[:, 0]
-    kap = np.divide(cross, sp2 * np.sqrt(sp2), out=np.zeros(m), where=sp2 > 1e-200)
+    # a standing point's curvature is rounding noise (|P'| ~ 1e-17 gives 1e32): 0 there
+    kap = np.divide(cross, sp2 * np.sqrt(sp2), out=np.zeros(m), where=sp2 >= 1e-24)
     # where the curve stands still it leaves along P''; no length at all: the goal heading
     tan = np.where((sp2 < 1e-24)[:, None], d2v, d1)
     heading = np.arctan2(tan[:, 1], tan[:, 0])

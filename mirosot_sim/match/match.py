@@ -94,6 +94,7 @@ class Match:
                 ctrl,
                 strike_config(world.league),
                 roles=self._roles.get(t),
+                free_ball_distance=world.league.rules.free_ball_robot_distance_cm / 100,
             )
             for t in TEAMS
         }

@@ -12,6 +12,7 @@ import numpy as np
 from mirosot_sim.physics.drive import RobotSpec
 from mirosot_sim.pitch import Pitch
 from mirosot_sim.state import GameState
+from mirosot_sim.team.restarts import hold
 from mirosot_sim.team.roles import Role, RoleKeeper, time_to_ball
 from mirosot_sim.team.striking import FIELD_MARGIN
 from mirosot_sim.team.tactics import Tactics
@@ -86,8 +87,12 @@ class Team:
         controller_params: dict | None = None,
         strike: StrikeConfig | None = None,
         roles: Sequence[Role] | None = None,
+        free_ball_distance: float = 0.25,
     ):
+        """``free_ball_distance``: Law 13's distance (m) of the robots from a free ball's
+        spot, kept by those that wait while it is taken."""
         self.name, self.n = name, n
+        self.free_ball_distance = free_ball_distance
         self.planner_names = planner_names(planners, n, name)
         params = planner_params or {}
         field = pitch.planner_field(FIELD_MARGIN)  # every path stays on this pitch
@@ -261,6 +266,10 @@ class Team:
         depth = [hl - side * r[0] for r in rows]
         roles = self.roles.assign(cost, depth)
         goals, arrive, run_in = self.tactics.targets(roles, rows, b, side)
+        hold(
+            game, self.name, side, roles, goals, arrive, run_in,
+            self._pitch, self.robot.radius, self.free_ball_distance,
+        )  # fmt: skip
         self._unjam(rows, others, goals, arrive, run_in)
         self._axes(rows, goals, arrive, run_in)
         if targets is not None:  # an agent's orders: poses to reach, no strike run-in

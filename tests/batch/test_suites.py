@@ -81,7 +81,9 @@ def test_a_clear_pose_is_reached_in_time_with_every_metric():
 
 
 def test_driving_straight_through_a_robot_counts_the_contact_and_its_impulse():
-    runner = load_suite("pose").runner("straight")
+    # with no margin the straight line runs into the robot (at the default the controller
+    # stops the robot short of what blocks its path)
+    runner = load_suite("pose").runner("straight", {"margin": 0.0})
     result, m = runner._pose.measure(_pose(others=[(0.0, 0.0, 0.0)]))
     assert m.contacts >= 1 and m.contact_impulse > 0
     assert m.min_clearance_m < 0.01  # face to face, or nearer at a corner

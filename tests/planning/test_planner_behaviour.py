@@ -8,10 +8,12 @@ import pytest
 
 from planners import WheelSpeedController, body_velocity, get_planner, list_planners, scenes
 from planners import bezier as bz
+from planners.base import ClearanceConfig
 from planners.kinematics import unicycle_step, wrap_angle
 
 ALL = ["apf", "bezier", "bezier_like", "jolly_cubic", "straight", "univector"]
-CLEAR = 0.053 + 0.053 + 0.015
+_C = ClearanceConfig()
+CLEAR = _C.robot_radius + _C.obstacle_radius + _C.margin  # the default clearance (m)
 
 
 def random_scene(rng, k=9):
@@ -78,8 +80,12 @@ def test_paper_polygon_is_rebuilt_by_the_planner_in_paper_units():
 
 @pytest.mark.parametrize("name", ["bezier", "bezier_like"])
 def test_repair_achieves_clearance_on_random_scenes(name):
+    """The shared random scenes pack nine robots round the way: the repair is held to the
+    1.5 cm margin they were drawn for (at the default 4.5 cm many have no clear way)."""
     rng = np.random.default_rng(1)
-    planner = get_planner(name)
+    margin = 0.015
+    planner = get_planner(name, margin=margin)
+    CLEAR = _C.robot_radius + _C.obstacle_radius + margin  # noqa: N806
     fixable = succeeded = repaired = 0
     for _ in range(150):
         start, goal, obs = random_scene(rng)

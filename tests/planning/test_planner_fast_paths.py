@@ -4,9 +4,11 @@ import numpy as np
 import pytest
 
 from planners import get_planner
+from planners.base import ClearanceConfig
 from planners.scenes import random_scene
 
-CLEAR = 0.053 + 0.053 + 0.015
+_C = ClearanceConfig()
+CLEAR = _C.robot_radius + _C.obstacle_radius + _C.margin  # the default clearance (m)
 FAST = ["apf", "jolly_cubic", "straight", "univector"]
 
 
