@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from mirosot_sim.config.fields import ConfigError, from_table
-from mirosot_sim.config.schema import BallConfig, LeagueConfig, RobotConfig
+from mirosot_sim.config.schema import BallConfig, LeagueConfig, PresetConfig, RobotConfig
 
 
 def config_dir() -> Path:
@@ -22,7 +22,8 @@ def config_dir() -> Path:
 
 
 def available(kind: str) -> list[str]:
-    """Names of the shipped configs of one kind (``leagues``, ``robots``, ``balls``)."""
+    """Names of the shipped configs of one kind (``leagues``, ``robots``, ``balls``,
+    ``presets``)."""
     return sorted(p.stem for p in (config_dir() / kind).glob("*.toml"))
 
 
@@ -37,9 +38,14 @@ def read_toml(path: Path) -> dict[str, Any]:
         raise ConfigError(f"{path}: not valid TOML: {exc}") from None
 
 
+def _is_path(ref: str | Path) -> bool:
+    ref_s = str(ref)
+    return ref_s.endswith(".toml") or "/" in ref_s or "\\" in ref_s
+
+
 def _resolve(kind: str, ref: str | Path, relative_to: Path | None = None) -> Path:
     ref_s = str(ref)
-    if ref_s.endswith(".toml") or "/" in ref_s or "\\" in ref_s:
+    if _is_path(ref_s):
         path = Path(ref_s)
         if not path.is_absolute() and relative_to is not None and not path.exists():
             path = relative_to / path
@@ -53,11 +59,18 @@ def _resolve(kind: str, ref: str | Path, relative_to: Path | None = None) -> Pat
 
 def _part(cls: type, kind: str, raw: Any, league_path: Path, key: str):
     if isinstance(raw, dict):
+        if kind == "presets" and "name" not in raw:
+            raw = {**raw, "name": "custom"}  # not the defaults' name, "ideal"
         return from_table(cls, raw, league_path, key + ".")
     if not isinstance(raw, str) or not raw:
         raise ConfigError(
             f"{league_path}: key '{key}' must be a {kind[:-1]} name, a .toml path or a table, "
             f"got {raw!r}"
+        )
+    if kind == "presets" and not _is_path(raw) and raw not in available(kind):
+        raise ConfigError(
+            f"{league_path}: key '{key}' must be one of {', '.join(available(kind))} "
+            f"(or a .toml path or a table), got {raw!r}"
         )
     path = _resolve(kind, raw, league_path.parent)
     obj = from_table(cls, read_toml(path), path)
@@ -69,7 +82,11 @@ def load_league(league: str | Path) -> LeagueConfig:
     path = _resolve("leagues", league)
     table = dict(read_toml(path))
     parts = {}
-    for key, cls, kind in (("robot", RobotConfig, "robots"), ("ball", BallConfig, "balls")):
+    for key, cls, kind in (
+        ("robot", RobotConfig, "robots"),
+        ("ball", BallConfig, "balls"),
+        ("preset", PresetConfig, "presets"),
+    ):
         if key in table:
             parts[key] = _part(cls, kind, table.pop(key), path, key)
     table["name"] = table.get("name", path.stem)
@@ -77,6 +94,28 @@ def load_league(league: str | Path) -> LeagueConfig:
     cfg = dataclasses.replace(cfg, source=path, **parts)
     check_league(cfg, path)
     return cfg
+
+
+def with_preset(cfg: LeagueConfig, preset: str | Path | dict | PresetConfig) -> LeagueConfig:
+    """``cfg`` playing under another preset: a shipped name (``ideal``, ``real``), a preset
+    TOML path, a table of preset keys or a :class:`PresetConfig`."""
+    if not isinstance(preset, PresetConfig):
+        where = cfg.source if cfg.source is not None else Path(f"{cfg.name}.toml")
+        preset = _part(PresetConfig, "presets", preset, where, "preset")
+    out = dataclasses.replace(cfg, preset=preset)
+    check_preset(preset, cfg.source or cfg.name)
+    return out
+
+
+def check_preset(preset: PresetConfig, path: Path | str) -> None:
+    """Every randomisation range runs from its low end to its high end."""
+    for f in dataclasses.fields(preset.randomisation):
+        lo, hi = getattr(preset.randomisation, f.name)
+        if lo > hi:
+            raise ConfigError(
+                f"{path}: key 'preset.randomisation.{f.name}' must be [low, high] with "
+                f"low <= high, got [{lo:g}, {hi:g}]"
+            )
 
 
 def check_league(cfg: LeagueConfig, path: Path | str) -> None:
@@ -125,6 +164,7 @@ def check_league(cfg: LeagueConfig, path: Path | str) -> None:
             f"at most size_cm / 2 ({r.size_cm / 2:g})",
         ),
     ]
+    check_preset(cfg.preset, path)
     for key, ok, allowed in rules:
         if not ok:
             section, name = key.split(".")

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from mirosot_sim.config.fields import num
+from mirosot_sim.config.fields import choice, num
 
 GRAVITY = 9.81  # m/s^2
 
@@ -116,6 +116,111 @@ class MatchConfig:
 
 
 @dataclass(frozen=True)
+class VisionConfig:
+    """The overhead camera a team's software reads, one frame per control frame."""
+
+    latency_frames: int = num(0, 0, 30)  # frames between the scene and its detections
+    robot_dropout: float = num(0.0, 0.0, 1.0)  # chance a robot is missed in a frame
+    ball_dropout: float = num(0.0, 0.0, 1.0)  # chance the ball is missed in a frame
+    # exact: the camera hands out true velocities (ideal); estimated: positions only, and
+    # each team's estimator (mirosot_sim.team.perception) works the velocities out
+    velocities: str = choice("exact", "exact", "estimated")
+
+
+@dataclass(frozen=True)
+class EstimatorConfig:
+    """A team's alpha-beta filter on the detections (gains per frame, dimensionless)."""
+
+    robot_alpha: float = num(0.5, 0.01, 1.0)  # position correction
+    robot_beta: float = num(0.2, 0.0, 2.0)  # velocity correction
+    heading_alpha: float = num(0.5, 0.01, 1.0)
+    heading_beta: float = num(0.2, 0.0, 2.0)
+    ball_alpha: float = num(0.7, 0.01, 1.0)
+    ball_beta: float = num(0.4, 0.0, 2.0)
+    gate_cm: float = num(15.0, 1.0, 500.0)  # a jump larger than this in a frame restarts a track
+
+
+@dataclass(frozen=True)
+class RadioConfig:
+    """The link from a team's computer to its robots."""
+
+    delay_frames: int = num(0, 0, 30)  # wheel commands act this many frames after they are sent
+
+
+@dataclass(frozen=True)
+class DriveConfig:
+    """How the wheels push: ``grip`` (each wheel's traction limited by its tyre alone) or
+    ``torque`` (by the smaller of its motor's force and its tyre; see physics/drive.py)."""
+
+    model: str = choice("grip", "grip", "torque")
+
+
+@dataclass(frozen=True)
+class SpreadConfig:
+    """How much robots differ: each wheel's value is nominal × (1 + u), u uniform in
+    [-spread, spread], drawn per wheel when the world is reset (seeded)."""
+
+    wheel_radius: float = num(0.0, 0.0, 0.2)
+    motor_gain: float = num(0.0, 0.0, 0.5)  # achieved / commanded wheel speed
+    top_speed: float = num(0.0, 0.0, 0.5)  # the wheel's own speed limit
+
+
+Range = tuple[float, float]
+IntRange = tuple[int, int]
+
+
+@dataclass(frozen=True)
+class RandomisationConfig:
+    """Domain randomisation of an env: each value drawn uniformly from [lo, hi] per episode
+    (integers: each whole number in the range equally likely)."""
+
+    wheel_friction: Range = num((0.6, 1.1), 0.05, 3.0)
+    robot_mass_kg: Range = num((0.45, 0.65), 0.05, 5.0)
+    ball_mass_kg: Range = num((0.040, 0.052), 0.001, 2.0)
+    ball_rolling_resistance: Range = num((0.04, 0.08), 0.0, 1.0)
+    vision_latency_frames: IntRange = num((1, 4), 0, 30)
+    radio_delay_frames: IntRange = num((0, 2), 0, 30)
+    vision_noise_mm: Range = num((0.5, 2.0), 0.0, 50.0)
+    vision_noise_deg: Range = num((0.25, 1.0), 0.0, 30.0)
+    robot_dropout: Range = num((0.0, 0.05), 0.0, 1.0)
+    ball_dropout: Range = num((0.0, 0.1), 0.0, 1.0)
+    wheel_radius_spread: Range = num((0.0, 0.03), 0.0, 0.2)
+    motor_gain_spread: Range = num((0.0, 0.08), 0.0, 0.5)
+    top_speed_spread: Range = num((0.0, 0.08), 0.0, 0.5)
+
+
+@dataclass(frozen=True)
+class PresetConfig:
+    """How real the world is: vision, radio, motors under load, robots that differ.
+
+    ``ideal`` (the defaults here) is exact velocities without delay, grip-limited wheels and
+    identical robots; ``real`` is configs/presets/real.toml.
+    """
+
+    name: str = "ideal"
+    vision: VisionConfig = field(default_factory=VisionConfig)
+    estimator: EstimatorConfig = field(default_factory=EstimatorConfig)
+    radio: RadioConfig = field(default_factory=RadioConfig)
+    drive: DriveConfig = field(default_factory=DriveConfig)
+    spread: SpreadConfig = field(default_factory=SpreadConfig)
+    randomisation: RandomisationConfig = field(default_factory=RandomisationConfig)
+
+    @property
+    def ideal(self) -> bool:
+        """True where nothing differs from the ideal world (the match's fast, old path)."""
+        v, s = self.vision, self.spread
+        return (
+            v.latency_frames == 0
+            and v.robot_dropout == 0.0
+            and v.ball_dropout == 0.0
+            and v.velocities == "exact"
+            and self.radio.delay_frames == 0
+            and self.drive.model == "grip"
+            and s.wheel_radius == s.motor_gain == s.top_speed == 0.0
+        )
+
+
+@dataclass(frozen=True)
 class LeagueConfig:
     """A league: pitch, team size, rules, physics and the robot and ball it plays with."""
 
@@ -128,4 +233,5 @@ class LeagueConfig:
     physics: PhysicsConfig = field(default_factory=PhysicsConfig)
     formations: FormationsConfig = field(default_factory=FormationsConfig)
     match: MatchConfig = field(default_factory=MatchConfig)
+    preset: PresetConfig = field(default_factory=PresetConfig)
     source: Path | None = None

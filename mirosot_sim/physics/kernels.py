@@ -45,3 +45,59 @@ def substep_velocities(snap, col_angle, col_omega, col_vel, dt, rims, vel):
         for w in range(2):
             vel[1 + n + 2 * i + w, 0] = rims[i, w] * c
             vel[1 + n + 2 * i + w, 1] = rims[i, w] * s
+
+
+@_jit
+def loaded_substep(
+    snap, cp, ca, co, cv, wp, wa, wv, dt, half_axle, wheel, command, gain, limit,
+    radius, mgain, top, out,
+):  # fmt: skip
+    """``drive.loaded_substep`` compiled: advance the motors one step and fill the write
+    buffer ``out`` (bodies, stride) with every body's own state and each floor body where
+    its contact point will be, turned to the robot's end-of-substep heading and moving at
+    the rim speed along it."""
+    n = wheel.shape[0]
+    for b in range(1 + n):
+        out[b, wp] = snap[b, cp]
+        out[b, wp + 1] = snap[b, cp + 1]
+        out[b, wa] = snap[b, ca]
+        out[b, wv] = snap[b, cv]
+        out[b, wv + 1] = snap[b, cv + 1]
+    for i in range(n):
+        r = 1 + i
+        th, om = snap[r, ca], snap[r, co]
+        heading = th + om * dt
+        c, s = math.cos(heading), math.sin(heading)
+        for w in range(2):
+            side = 1.0 - 2.0 * w  # left wheel at +y in the robot frame
+            x = wheel[i, w]
+            target = min(max(command[i, w] * mgain[i, w], -top[i, w]), top[i, w])
+            x += min(max((target - x) * gain, -limit), limit)
+            wheel[i, w] = x
+            rim = x * radius[i, w]
+            f = 1 + n + 2 * i + w
+            # pymunk moves every body before it solves: start the floor one step's travel
+            # short of where the contact point will be, so that the two meet there
+            out[f, wp] = snap[r, cp] + snap[r, cv] * dt - side * half_axle * s - rim * c * dt
+            out[f, wp + 1] = (
+                snap[r, cp + 1] + snap[r, cv + 1] * dt + side * half_axle * c - rim * s * dt
+            )
+            out[f, wa] = heading
+            out[f, wv] = rim * c
+            out[f, wv + 1] = rim * s
+
+
+@_jit
+def rolling_wheels(snap, cp, ca, co, cv, half_axle, wheel, radius, rolls, reading):
+    """``drive.rolling_wheels`` compiled: each wheel's real speed."""
+    n = wheel.shape[0]
+    for i in range(n):
+        r = 1 + i
+        th, om = snap[r, ca], snap[r, co]
+        v = snap[r, cv] * math.cos(th) + snap[r, cv + 1] * math.sin(th)
+        for w in range(2):
+            if rolls[i, w]:
+                side = 1.0 - 2.0 * w
+                reading[i, w] = (v - side * om * half_axle) / radius[i, w]
+            else:
+                reading[i, w] = wheel[i, w]

@@ -16,8 +16,15 @@ import pymunk.batch as pb
 from mirosot_sim.config import GRAVITY, LeagueConfig, load_league
 from mirosot_sim.formation import formation_poses
 from mirosot_sim.physics import contacts as contact_log
-from mirosot_sim.physics.batch import BodyIO
-from mirosot_sim.physics.drive import RobotSpec, motor_frame, motor_gain
+from mirosot_sim.physics.batch import BodyIO, read_layout
+from mirosot_sim.physics.drive import (
+    RobotSpec,
+    loaded_substep,
+    motor_frame,
+    motor_gain,
+    rolling_wheels,
+    wheel_set,
+)
 from mirosot_sim.pitch import Pitch
 from mirosot_sim.state import TEAMS, WorldState, wrap_angle
 
@@ -30,6 +37,13 @@ _STATE_FIELDS = (
     | pb.BodyFields.VELOCITY
     | pb.BodyFields.ANGULAR_VELOCITY
 )
+
+# the torque drive writes the floor bodies' positions and headings too (physics/drive.py)
+_LOADED_FIELDS = pb.BodyFields.POSITION | pb.BodyFields.ANGLE | pb.BodyFields.VELOCITY
+
+# the torque drive's pin anchors on a floor body lie this far from the contact point (m):
+# far enough that a substep's drift cannot turn the constraint's direction
+_PIN_REACH = 1.0
 
 # shape collision types, for whoever wants to listen to contacts
 BALL, ROBOT, WALL, GOAL_BACK = 1, 2, 3, 4
@@ -75,6 +89,14 @@ class World:
         self.dt = self.control_dt / phys.substeps
         self.ball_radius = league.ball.diameter_mm / 2000.0
         self._offset = {"blue": 0, "yellow": sizes["blue"]}
+        preset = league.preset
+        self.preset = preset.name
+        # torque: traction bounded by the motors as well as the tyres (physics/drive.py)
+        self.torque = preset.drive.model == "torque"
+        sp = preset.spread
+        self._spread = (sp.wheel_radius, sp.motor_gain, sp.top_speed)
+        # the ideal drive runs the original substeps, bit for bit; any other the general ones
+        self.loaded = self.torque or any(self._spread)
         # Each substep's arithmetic compiled (physics.kernels) or in numpy (the reference);
         # the same switch as the planners': MIROSOT_NUMPY=1 selects numpy.
         self.compiled: bool = _compiled_default()
@@ -137,13 +159,24 @@ class World:
         for body in robots:
             for side in (1.0, -1.0):  # left wheel at +y in the robot frame, then right
                 floor = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
-                joint = pymunk.PivotJoint(body, floor, (0.0, side * spec.axle_length / 2), (0, 0))
-                joint.max_bias = 0.0  # a velocity constraint only: no positional pull
-                joint.max_force = spec.grip_force
-                joint.collide_bodies = False
-                space.add(floor, joint)
+                contact = (0.0, side * spec.axle_length / 2)
+                if self.torque:
+                    # side grip across the heading, then traction along it: one-dimensional
+                    # constraints, each with its own cap (set per wheel in reset)
+                    parts = [
+                        pymunk.PinJoint(floor, body, (0.0, _PIN_REACH), contact),
+                        pymunk.PinJoint(floor, body, (_PIN_REACH, 0.0), contact),
+                    ]
+                else:
+                    parts = [pymunk.PivotJoint(body, floor, contact, (0, 0))]
+                space.add(floor)
+                for joint in parts:
+                    joint.max_bias = 0.0  # a velocity constraint only: no positional pull
+                    joint.max_force = spec.grip_force
+                    joint.collide_bodies = False
+                    space.add(joint)
+                    joints.append(joint)
                 wheels.append(floor)
-                joints.append(joint)
         # rolling resistance: a velocity constraint to the ground whose force is capped at
         # c·m·g, so a body decelerates at c·g, stops, and never creeps back
         for body, c in [(ball, lg.ball.rolling_resistance)] + [
@@ -156,7 +189,10 @@ class World:
         contact_log.install(space, contact_log.ContactLog(), BALL, ROBOT)
         self.space, self._ball, self._robots = space, ball, robots
         self._floors, self._joints = wheels, joints
-        self._wheel = np.zeros((n, 2))  # actual wheel speeds [left, right], rad/s
+        self.wheels = wheel_set(spec, n, self.torque, self._spread)  # redrawn by reset
+        self._wheel = np.zeros((n, 2))  # the motors' speeds [left, right], rad/s
+        # the torque drive's real wheel speeds (a stalled wheel's ~0); else _wheel's
+        self._reading = self._wheel if not self.loaded else np.zeros((n, 2))
         self._cmd = np.zeros((n, 2))  # set-points, rad/s
         self.t, self.frame = 0.0, 0
         self.score = {t: 0 for t in TEAMS}
@@ -179,12 +215,20 @@ class World:
             raise RuntimeError("pymunk body order is not the one the batch buffers assume")
         nb = len(got)
         self._vel = np.zeros((nb, 2))
-        self._io = BodyIO(self.space, _STATE_FIELDS, pb.BodyFields.VELOCITY, self._vel)
+        if self.loaded:
+            wcols, wstride = read_layout(_LOADED_FIELDS)
+            self._out = np.zeros((nb, wstride))
+            self._io = BodyIO(self.space, _STATE_FIELDS, _LOADED_FIELDS, self._out)
+            F = pb.BodyFields
+            self._out_cols = (wcols[F.POSITION], wcols[F.ANGLE], wcols[F.VELOCITY])
+        else:
+            self._io = BodyIO(self.space, _STATE_FIELDS, pb.BodyFields.VELOCITY, self._vel)
         cols, stride = self._io.columns, self._io.stride
         self._snap = self._io.view.reshape(nb, stride)  # every read refills it
         F = pb.BodyFields
         p, a, v, w = cols[F.POSITION], cols[F.ANGLE], cols[F.VELOCITY], cols[F.ANGULAR_VELOCITY]
         self._col_angle, self._col_omega, self._col_vel = a, w, v
+        self._col_pos = p
         self._robot_cols = np.array([p, p + 1, a, v, v + 1, w])  # -> [x, y, θ, vx, vy, ω]
         self._ball_cols = np.array([p, p + 1, v, v + 1])  # -> [x, y, vx, vy]
         self._floor_vel = self._vel[1 + n : 1 + 3 * n].reshape(n, 2, 2)  # [robot, wheel, xy]
@@ -207,6 +251,19 @@ class World:
             self._snap, self._col_angle, self._col_omega, self._col_vel, self.dt, rims[0],
             self._vel,
         )  # fmt: skip
+        if self.loaded:
+            ws, cols, wc = self.wheels, self._cols4(), self._out_cols
+            kernels.loaded_substep(
+                self._snap, *cols, *wc, self.dt, 0.5, self._wheel.copy(), self._cmd, 0.0,
+                0.0, ws.radius, ws.gain, ws.top, self._out,
+            )  # fmt: skip
+            kernels.rolling_wheels(
+                self._snap, *cols, 0.5, self._wheel, ws.radius, ws.rolls, self._reading.copy()
+            )
+
+    def _cols4(self) -> tuple[int, int, int, int]:
+        """Columns of position, angle, angular velocity and velocity in ``self._snap``."""
+        return self._col_pos, self._col_angle, self._col_omega, self._col_vel
 
     def _refresh(self) -> None:
         """Re-read every body's state into ``self._snap``."""
@@ -218,15 +275,24 @@ class World:
     def reset(self, seed: int | None = None) -> WorldState:
         """Kick-off formation (blue kicks off), ball on the centre spot, motors stopped, clock 0.
 
-        The physics has no randomness; ``seed`` seeds ``self.np_random`` for callers. The
-        space is re-seated from its state as built (same world object, same compiled
-        kernels), so whatever was played before, the same set-points replay bit for bit.
+        ``seed`` seeds ``self.np_random`` for callers and draws the robots' spread of wheel
+        radius, motor gain and top speed (the preset's ``[spread]``; None draws seed 0's):
+        the physics has no other randomness. The space is re-seated from its state as built
+        (same world object, same compiled kernels), so whatever was played before, the
+        same set-points replay bit for bit.
         """
         self.np_random = np.random.default_rng(seed)
         parts = pickle.loads(self._pristine)
         self.space, self._ball, self._robots, self._floors, self._joints = parts
         self._wheel[...] = 0.0
+        self._reading[...] = 0.0
         self._cmd[...] = 0.0
+        self.wheels = wheel_set(self.robot, self.n_robots, self.torque, self._spread, seed)
+        for a in vars(self.wheels).values():
+            a.flags.writeable = False
+        if self.torque:  # each wheel's traction cap: its motor's force or its grip
+            for joint, cap in zip(self._joints[1::2], self.wheels.traction.ravel(), strict=True):
+                joint.max_force = float(cap)
         self._bind_buffers()
         self.t, self.frame = 0.0, 0
         self.score = {t: 0 for t in TEAMS}
@@ -289,10 +355,14 @@ class World:
         vx, vy = speed * math.cos(theta), speed * math.sin(theta)
         body.position, body.angle = (x, y), theta
         body.velocity, body.angular_velocity = (vx, vy), 0.0
-        for k in (2 * i, 2 * i + 1):
-            self._floors[k].position = body.local_to_world(self._joints[k].anchor_a)
+        half = self.robot.axle_length / 2
+        for k, side in ((2 * i, 1.0), (2 * i + 1, -1.0)):
+            self._floors[k].position = body.local_to_world((0.0, side * half))
             self._floors[k].velocity = (vx, vy)
-        self._wheel[i] = speed / self.robot.wheel_radius
+            if self.loaded:
+                self._floors[k].angle = theta
+        self._wheel[i] = speed / (self.wheels.radius[i] if self.loaded else self.robot.wheel_radius)
+        self._reading[i] = self._wheel[i]
         self._cmd[i] = speed / self.robot.wheel_radius
 
     # --- control -----------------------------------------------------------------------
@@ -361,10 +431,49 @@ class World:
         self.contacts = self._log.take()
 
     def _substeps(self, k: int) -> None:
-        if self.compiled:
+        if self.loaded:
+            self._substeps_loaded(k)
+        elif self.compiled:
             self._substeps_compiled(k)
         else:
             self._substeps_numpy(k)
+
+    def _substeps_loaded(self, k: int) -> None:
+        """The torque / spread drive (physics/drive.py): each substep one call fills the
+        write buffer (the motors advanced from the wheels' rolling speeds), one batched
+        write, the step, one batched read; the rolling wheels read their contact speed at
+        the end."""
+        space_step, read, write, dt = self.space.step, self._io.read, self._io.write, self.dt
+        snap, out, wheel, cmd, ws = self._snap, self._out, self._wheel, self._cmd, self.wheels
+        cols, wc, half = self._cols4(), self._out_cols, self.robot.axle_length / 2
+        gain, limit = self._gain, self._limit
+        log, t0 = self._log, self.frame * self.control_dt
+        if self.compiled:
+            from . import kernels
+
+            fill, radius, mgain, top, rolls = (
+                kernels.loaded_substep,
+                ws.radius,
+                ws.gain,
+                ws.top,
+                ws.rolls,
+            )
+            for j in range(k):
+                fill(snap, *cols, *wc, dt, half, wheel, cmd, gain, limit, radius, mgain, top,
+                     out)  # fmt: skip
+                write()
+                log.t = t0 + j * dt
+                space_step(dt)
+                read()
+            kernels.rolling_wheels(snap, *cols, half, wheel, radius, rolls, self._reading)
+            return
+        for j in range(k):
+            loaded_substep(snap, cols, wc, dt, half, wheel, cmd, gain, limit, ws, out)
+            write()
+            log.t = t0 + j * dt
+            space_step(dt)
+            read()
+        rolling_wheels(snap, cols, half, wheel, ws, self._reading)
 
     def _substeps_compiled(self, k: int) -> None:
         """_substeps_numpy with each substep's arithmetic in one compiled call."""
@@ -441,7 +550,7 @@ class World:
         for team in TEAMS:
             o, k = self._offset[team], self.team_sizes[team]
             robots[team] = rob[o : o + k]
-            wheels[team] = self._wheel[o : o + k].copy()
+            wheels[team] = self._reading[o : o + k].copy()
             cmds[team] = self._cmd[o : o + k].copy()
         self._state = WorldState(
             t=self.t,
@@ -471,5 +580,7 @@ class World:
             )
             world._bind_buffers()
         new._wheel, new._cmd = self._wheel.copy(), self._cmd.copy()
+        new._reading = new._wheel if not self.loaded else self._reading.copy()
+        new.wheels = self.wheels  # read-only arrays: shared
         new.np_random = copy.deepcopy(self.np_random)
         return new
