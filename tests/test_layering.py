@@ -48,6 +48,23 @@ CASES = [
             "pygame",
         ],
     ),
+    # the camera model: numpy and the configs, nothing a team or the physics engine is
+    (
+        "mirosot_sim.vision",
+        [
+            "pymunk",
+            "mirosot_sim.physics",
+            "mirosot_sim.referee",
+            "mirosot_sim.team",
+            "mirosot_sim.match",
+            "mirosot_sim.render",
+            "mirosot_sim.cli",
+            "mirosot_sim.envs",
+            "gymnasium",
+            "pygame",
+            "planners",
+        ],
+    ),
     (
         "mirosot_sim.match",
         ["mirosot_sim.render", "mirosot_sim.cli", "mirosot_sim.envs", "gymnasium", "pygame"],

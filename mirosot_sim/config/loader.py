@@ -108,7 +108,15 @@ def with_preset(cfg: LeagueConfig, preset: str | Path | dict | PresetConfig) -> 
 
 
 def check_preset(preset: PresetConfig, path: Path | str) -> None:
-    """Every randomisation range runs from its low end to its high end."""
+    """Exact velocities come only with an exact camera; every randomisation range runs
+    from its low end to its high end."""
+    v = preset.vision
+    if v.velocities == "exact" and (v.latency_frames or v.robot_dropout or v.ball_dropout):
+        raise ConfigError(
+            f"{path}: key 'preset.vision.velocities' must be \"estimated\" where the camera "
+            f"is late or misses objects (latency_frames {v.latency_frames}, robot_dropout "
+            f"{v.robot_dropout:g}, ball_dropout {v.ball_dropout:g}), got 'exact'"
+        )
     for f in dataclasses.fields(preset.randomisation):
         lo, hi = getattr(preset.randomisation, f.name)
         if lo > hi:

@@ -3,6 +3,11 @@
 Each control frame: the world's state (seen through vision noise) → each team's roles and
 targets → every robot's planner → the wheel-speed controller → wheel set-points → the
 motors → pymunk → the referee judges the new state.
+
+Under a preset other than ``ideal`` the state reaches each team through its own camera
+(``mirosot_sim.vision``: delayed, noisy, with missed detections, no velocities) and its
+estimator (``mirosot_sim.team.perception``), and the set-points reach the robots through
+the radio's delay line (``radio.py``).
 """
 
 from __future__ import annotations
@@ -14,15 +19,19 @@ from pathlib import Path
 
 import numpy as np
 
-from mirosot_sim.config import LeagueConfig, load_league, load_planner_params
+from mirosot_sim.config import LeagueConfig, load_league, load_planner_params, with_preset
 from mirosot_sim.match.commands import Command, Overrides, validate
+from mirosot_sim.match.radio import Radio
 from mirosot_sim.match.result import MatchResult
 from mirosot_sim.match.stats import StatsKeeper
 from mirosot_sim.physics import World
 from mirosot_sim.referee import Referee
 from mirosot_sim.state import TEAMS, WorldState
 from mirosot_sim.team import Role, Team, drive, plan_teams
+from mirosot_sim.team.perception import Perception
 from mirosot_sim.team.striking import strike_config
+from mirosot_sim.vision import Camera
+from planners.controller import ControllerConfig
 from planners.warmup import warm_up
 
 ProgressFn = Callable[[float, float], None]  # (sim seconds, wall seconds)
@@ -55,6 +64,8 @@ class Match:
         self.referee = Referee(world)
         self.noise_xy = lg.match.vision_noise_mm / 1000.0
         self.noise_th = math.radians(lg.match.vision_noise_deg)
+        self.preset = lg.preset.name
+        self._build_senses()
         self.wall_seconds = 0.0
         self.referee.start()
         warm_up()  # compiling is not play: keep it out of the clocks
@@ -65,6 +76,27 @@ class Match:
 
             self.recorder = Recorder(self)
 
+    def _build_senses(self) -> None:
+        """Each team's camera and estimator, and the radio, where the preset has them (the
+        ideal preset keeps today's exact, undelayed view through :meth:`_observe`)."""
+        world, preset = self.world, self.world.league.preset
+        vision, n = preset.vision, world.n_robots
+        self._camera = self._perception = self._radio = None
+        self._view: tuple[np.ndarray, np.ndarray] | None = None
+        self._view_frame = -1
+        if vision.velocities == "estimated":
+            self._camera = Camera(
+                n, vision, self.noise_xy, self.noise_th, self._camera_rng(), views=len(TEAMS)
+            )
+            self._perception = Perception(
+                preset.estimator, n, world.control_dt, vision.latency_frames, views=len(TEAMS)
+            )
+        if preset.radio.delay_frames:
+            self._radio = Radio(n, preset.radio.delay_frames)
+
+    def _camera_rng(self) -> np.random.Generator:
+        return np.random.default_rng([self.seed, 0xC4])  # not the ideal view's stream
+
     def _build_teams(self) -> None:
         """Fresh teams and statistics (cheap: the compiled kernels are shared, not rebuilt)."""
         world, params = self.world, self._params
@@ -73,6 +105,12 @@ class Match:
             for k, v in params.get("controller", {}).items()
             if k not in ("wheel_radius", "axle_length", "max_wheel_speed", "max_accel")
         }
+        delay = world.league.preset.radio.delay_frames
+        if delay:
+            # the controller predicts its robot's pose over the radio's delay too (the
+            # estimator has already predicted over the camera's latency)
+            base = ctrl.get("latency", ControllerConfig.latency)
+            ctrl["latency"] = base + delay * world.control_dt
         spec = world.robot
         self.teams = {
             t: Team(
@@ -106,6 +144,12 @@ class Match:
         self.rng = np.random.default_rng(self.seed)
         self.world.reset(seed=self.seed)
         self._build_teams()
+        if self._camera is not None:
+            self._camera.reset(self._camera_rng())
+            self._perception.reset()
+        if self._radio is not None:
+            self._radio.reset()
+        self._view, self._view_frame = None, -1
         self.wall_seconds = 0.0
         self.referee.start()
         return self.world.state()
@@ -126,12 +170,16 @@ class Match:
         blue_size: int | None = None,
         yellow_size: int | None = None,
         record: bool = False,
+        preset: str | Path | None = None,
     ) -> Match:
         """A match in a league (name or TOML path) between two planners (registry names,
-        one per team or one per robot); ``record``: keep a replay (``match.recorder``)."""
+        one per team or one per robot); ``record``: keep a replay (``match.recorder``);
+        ``preset``: ``ideal``, ``real`` or a preset TOML path (None: the league's)."""
         if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
             raise ValueError(f"seed must be a whole number >= 0, got {seed!r}")
         cfg = league if isinstance(league, LeagueConfig) else load_league(league)
+        if preset is not None:
+            cfg = with_preset(cfg, preset)
         world = World(cfg, blue=blue_size, yellow=yellow_size)
         world.reset(seed=seed)
         return cls(world, {"blue": blue, "yellow": yellow}, seed=seed, record=record)
@@ -150,6 +198,21 @@ class Match:
             ball[:2] += noise[-1, :2] * self.noise_xy
         return robots, ball
 
+    def perceive(self) -> tuple[np.ndarray, np.ndarray]:
+        """Each team's estimate of the scene now, from its camera: (2, N, 6) robots (blue
+        first) and (2, 4) balls, blue's view first. One picture per world frame: a second
+        call in the same frame returns the same estimate. Only under a preset whose camera
+        leaves velocities to the teams (``RuntimeError`` otherwise)."""
+        if self._camera is None:
+            raise RuntimeError("this match's teams see exact states: the preset has no camera")
+        world = self.world
+        if self._view_frame != world.frame or self._view is None:
+            s = world.state()
+            poses, seen = self._camera.capture(s.all_robots(), s.ball)
+            self._view = self._perception.update(poses, seen)
+            self._view_frame = world.frame
+        return self._view
+
     def step(self, actions: Mapping[tuple[str, int], Command] | Overrides | None = None) -> list:
         """Play one control frame; returns the referee's events of this frame.
 
@@ -166,15 +229,21 @@ class Match:
             over = actions if isinstance(actions, Overrides) else self.commands(actions)
         t0 = time.perf_counter()
         before = world.state()
-        robots, ball = self._observe(before)
         nb = world.team_sizes["blue"]
-        split = {"blue": (robots[:nb], robots[nb:]), "yellow": (robots[nb:], robots[:nb])}
+        if self._camera is None:
+            robots, ball = self._observe(before)
+            split = {"blue": (robots[:nb], robots[nb:]), "yellow": (robots[nb:], robots[:nb])}
+            balls = {"blue": ball, "yellow": ball}
+        else:  # each team through its own camera and estimator
+            seen, seen_ball = self.perceive()
+            split = {"blue": (seen[0][:nb], seen[0][nb:]), "yellow": (seen[1][nb:], seen[1][:nb])}
+            balls = {"blue": seen_ball[0], "yellow": seen_ball[1]}
         # a team whose every robot is driven by wheel commands needs no planning at all
         playing = [t for t in TEAMS if over is None or not over.drives_all(t, world.team_sizes[t])]
         teams = [self.teams[t] for t in playing]
         targets = {} if over is None else over.targets
         plans = [
-            team.prepare(*split[t], ball, ref.sides[t], targets.get(t))
+            team.prepare(*split[t], balls[t], ref.sides[t], targets.get(t))
             for t, team in zip(playing, teams, strict=True)
         ]
         wheels = {}
@@ -192,6 +261,8 @@ class Match:
             if over is not None and t in over.wheels:
                 idx, vals = over.wheels[t]
                 setpoints[o + idx] = vals
+        if self._radio is not None:  # on their way: these act delay_frames from now
+            setpoints = self._radio.send(setpoints)
         world.set_all_wheel_speeds(setpoints)
         world.step(1)
         after = world.state()
@@ -231,6 +302,7 @@ class Match:
         return MatchResult(
             league=self.world.league.name,
             seed=self.seed,
+            preset=self.preset,
             planners=dict(self.planners),
             score=dict(self.referee.score),
             events=[e.to_dict() for e in self.referee.events],

@@ -19,6 +19,7 @@ class MatchResult:
     sim_seconds: float
     wall_seconds: float
     finished: bool
+    preset: str = "ideal"  # the league's preset (README "Vision, radio and presets")
     extra: dict[str, Any] = field(default_factory=dict)
 
     @property

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from mirosot_sim import World
-from mirosot_sim.config import ConfigError, available, config_dir, load_league
+from mirosot_sim.config import ConfigError, available, config_dir, load_league, with_preset
 
 GOOD = (config_dir() / "leagues" / "middle.toml").read_text()
 
@@ -82,6 +82,52 @@ CASES = [
         ["'pitch.penalty_area_depth_cm'", "goal_area_depth_cm"],
     ),
     ("not TOML", lambda t: t + "\n[[[\n", ["not valid TOML"]),
+    (
+        "unknown preset",
+        lambda t: edit(t, 'preset = "ideal"', 'preset = "realistic"'),
+        ["key 'preset'", "ideal, real", "'realistic'"],
+    ),
+    (
+        "negative latency",
+        lambda t: edit(t, 'preset = "ideal"', "preset = { vision = { latency_frames = -1 } }"),
+        ["'preset.vision.latency_frames'", "an integer in [0, 30]", "-1"],
+    ),
+    (
+        "latency not a whole number of frames",
+        lambda t: edit(
+            t,
+            'preset = "ideal"',
+            'preset = { vision = { latency_frames = 1.5, velocities = "estimated" } }',
+        ),
+        ["'preset.vision.latency_frames'", "an integer in [0, 30]", "1.5"],
+    ),
+    (
+        "radio delay not a whole number of frames",
+        lambda t: edit(t, 'preset = "ideal"', "preset = { radio = { delay_frames = 0.5 } }"),
+        ["'preset.radio.delay_frames'", "an integer in [0, 30]", "0.5"],
+    ),
+    (
+        "dropout rate above 1",
+        lambda t: edit(t, 'preset = "ideal"', "preset = { vision = { ball_dropout = 1.2 } }"),
+        ["'preset.vision.ball_dropout'", "[0, 1]", "1.2"],
+    ),
+    (
+        "exact velocities from a late camera",
+        lambda t: edit(t, 'preset = "ideal"', "preset = { vision = { latency_frames = 2 } }"),
+        ["'preset.vision.velocities'", "estimated", "latency_frames 2"],
+    ),
+    (
+        "unknown drive model",
+        lambda t: edit(t, 'preset = "ideal"', 'preset = { drive = { model = "magic" } }'),
+        ["'preset.drive.model'", "grip, torque", "'magic'"],
+    ),
+    (
+        "randomisation range upside down",
+        lambda t: edit(
+            t, 'preset = "ideal"', "preset = { randomisation = { wheel_friction = [1.0, 0.5] } }"
+        ),
+        ["'preset.randomisation.wheel_friction'", "low <= high"],
+    ),
 ]
 
 
@@ -114,6 +160,26 @@ def test_a_bad_robot_file_is_named(tmp_path):
         load_league(tmp_path / "lg.toml")
     assert str(tmp_path / "bot.toml") in str(err.value)
     assert "'mass_kg'" in str(err.value)
+
+
+def test_a_bad_preset_file_is_named(tmp_path):
+    (tmp_path / "mine.toml").write_text("[vision]\nrobot_dropout = -0.1\n")
+    (tmp_path / "lg.toml").write_text(edit(GOOD, 'preset = "ideal"', 'preset = "mine.toml"'))
+    with pytest.raises(ConfigError) as err:
+        load_league(tmp_path / "lg.toml")
+    assert str(tmp_path / "mine.toml") in str(err.value)
+    assert "'vision.robot_dropout'" in str(err.value) and "[0, 1]" in str(err.value)
+
+
+def test_the_shipped_presets_hold_the_documented_numbers():
+    assert available("presets") == ["ideal", "real"]
+    assert load_league("middle").preset.name == "ideal" and load_league("middle").preset.ideal
+    real = with_preset(load_league("middle"), "real").preset
+    assert (real.vision.latency_frames, real.radio.delay_frames) == (2, 1)
+    assert real.vision.velocities == "estimated" and real.drive.model == "torque"
+    assert not real.ideal
+    with pytest.raises(ConfigError, match=r"key 'preset' must be one of ideal, real"):
+        with_preset(load_league("middle"), "nope")
 
 
 def test_shipped_configs_load_with_their_documented_numbers():

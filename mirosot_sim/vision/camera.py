@@ -1,0 +1,72 @@
+"""The overhead camera of each team, at the control rate.
+
+Every control frame each camera takes a picture of the true scene: every robot's
+[x, y, θ] and the ball's [x, y] with Gaussian noise (the league's ``[match]`` vision
+noise), each object missed at the preset's dropout rate. A picture reaches the team's
+software ``latency_frames`` frames after it was taken (exposure, transfer and image
+processing). The camera measures poses only: velocities are the team's to estimate
+(``mirosot_sim.team.perception``). Several cameras (one per team) are drawn in one call:
+their noise and dropouts are independent.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from mirosot_sim.config import VisionConfig
+
+
+class Camera:
+    """``views`` independent cameras on ``n_robots`` robots (blue first) and the ball.
+
+    :meth:`capture` returns (views, n_robots + 1, 3) poses [x, y, θ] (m, rad; the ball's
+    row last, its θ 0) and (views, n_robots + 1) flags, True where the object was
+    detected, of the picture taken ``latency_frames`` frames ago (the first picture until
+    there is one that old). The arrays are valid until the next capture.
+    """
+
+    def __init__(
+        self,
+        n_robots: int,
+        vision: VisionConfig,
+        noise_xy: float,
+        noise_theta: float,
+        rng: np.random.Generator,
+        views: int = 2,
+    ):
+        self.n, self.views, self.rng = n_robots, views, rng
+        self.latency = vision.latency_frames
+        self._sigma = np.array([noise_xy, noise_xy, noise_theta])
+        rates = np.full(n_robots + 1, vision.robot_dropout)
+        rates[-1] = vision.ball_dropout
+        self._rates = rates
+        self._drops = bool(rates.any())
+        slots = self.latency + 1  # a ring of the pictures still on their way
+        self._poses = np.zeros((slots, views, n_robots + 1, 3))
+        self._seen = np.ones((slots, views, n_robots + 1), dtype=bool)
+        self.taken = 0  # pictures taken since the last reset
+
+    def reset(self, rng: np.random.Generator) -> None:
+        """No pictures on their way; draw noise from ``rng`` from now on."""
+        self.rng, self.taken = rng, 0
+        self._seen[...] = True
+
+    def capture(self, robots: np.ndarray, ball: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Take a picture of the true (N, ≥3) robots [x, y, θ, ...] and ball [x, y, ...];
+        return the one that reaches the team now (see the class)."""
+        slots = self.latency + 1
+        at = self.taken % slots
+        poses, seen = self._poses[at], self._seen[at]
+        poses[:, :-1] = robots[:, :3]
+        poses[:, -1, :2] = ball[:2]
+        poses[:, -1, 2] = 0.0
+        if self._sigma.any():
+            poses += self.rng.standard_normal(poses.shape) * self._sigma
+            poses[:, -1, 2] = 0.0
+        if self._drops:
+            np.greater_equal(self.rng.random(seen.shape), self._rates, out=seen)
+        self.taken += 1
+        if self.taken <= self.latency:
+            return self._poses[0], self._seen[0]  # nothing that old yet: the first picture
+        old = self.taken % slots  # the slot written latency frames ago
+        return self._poses[old], self._seen[old]

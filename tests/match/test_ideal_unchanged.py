@@ -1,0 +1,80 @@
+"""Under the ideal preset the world and a match play exactly what the code before the
+presets played (digests of every frame's state made with that code, commit f27d6ae).
+
+A change that is meant to alter play (team play, physics) changes these digests too:
+re-make them with ``python tests/match/test_ideal_unchanged.py`` on the code whose play
+is the reference, and say so in the commit.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+
+import numpy as np
+
+from mirosot_sim import World
+from mirosot_sim.config import load_league, with_preset
+from mirosot_sim.match import Match
+from mirosot_sim.state import TEAMS
+
+# (world, match) digests: compiled kernels, and MIROSOT_NUMPY=1
+DIGESTS = {
+    "compiled": (
+        "2f5926071e3e7a475fa85992a63019f17e15b0ecd4e0f8ae8702e86e9160e25f",
+        "59139482240b85718326f513638d7ba4bdf858f369e4887d64ddd586a5118a4d",
+    ),
+    "numpy": (
+        "4710f2d1f258db1070529b3cb76ced24fcc09ef25f1ab794b8e0a6838d019712",
+        "eadfb33463d095a84d1b9bd7ef66b044b4c88cda507f130713cc8c72cc6d2c38",
+    ),
+}
+
+
+def _fold(h, s) -> None:
+    for a in (
+        s.ball,
+        s.all_robots(),
+        *(s.wheels[t] for t in TEAMS),
+        *(s.commands[t] for t in TEAMS),
+    ):
+        h.update(np.ascontiguousarray(a, dtype=np.float64).tobytes())
+
+
+def world_digest(league) -> str:
+    w = World(league)
+    w.reset(seed=0)
+    rng, h = np.random.default_rng(11), hashlib.sha256()
+    for f in range(240):
+        if f % 30 == 0:
+            w.set_all_wheel_speeds(rng.uniform(-80, 80, (w.n_robots, 2)))
+        w.step(1)
+        _fold(h, w.state())
+    return h.hexdigest()
+
+
+def match_digest(league) -> str:
+    m, h = Match.from_config(league, seed=4), hashlib.sha256()
+    for _ in range(300):
+        events = m.step()
+        _fold(h, m.world.state())
+        h.update(repr([e.to_dict() for e in events]).encode())
+    return h.hexdigest()
+
+
+def _code() -> str:
+    return "numpy" if os.environ.get("MIROSOT_NUMPY", "") == "1" else "compiled"
+
+
+def test_the_ideal_world_steps_bit_for_bit_as_before():
+    lg = with_preset(load_league("middle"), "ideal")
+    assert world_digest(lg) == DIGESTS[_code()][0]
+
+
+def test_an_ideal_match_plays_bit_for_bit_as_before():
+    lg = with_preset(load_league("small"), "ideal")
+    assert match_digest(lg) == DIGESTS[_code()][1]
+
+
+if __name__ == "__main__":
+    print(_code(), world_digest(load_league("middle")), match_digest(load_league("small")))
