@@ -7,7 +7,10 @@ wheel commands held fixed (no planning, no referee), so the ratio says what the 
 logic costs on top of the physics.
 
     python scripts/bench_match.py [--league middle] [--blue bezier_like] [--yellow bezier]
-                                  [--seconds 600] [--seed 1]
+                                  [--seconds 600] [--seed 1] [--preset ideal|real]
+
+The baseline's physics runs under the same preset (``real``: the torque drive and the
+robots' spread).
 """
 
 from __future__ import annotations
@@ -17,6 +20,7 @@ import time
 
 import numpy as np
 
+from mirosot_sim.config import load_league, with_preset
 from mirosot_sim.match import Match
 from mirosot_sim.physics import World
 from planners import accel
@@ -29,15 +33,19 @@ def main() -> None:
     ap.add_argument("--yellow", default="bezier")
     ap.add_argument("--seconds", type=float, default=None, help="default: full time")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--preset", default=None, help="ideal or real (default: the league's)")
     args = ap.parse_args()
 
-    match = Match.from_config(args.league, blue=args.blue, yellow=args.yellow, seed=args.seed)
+    league = load_league(args.league)
+    if args.preset is not None:
+        league = with_preset(league, args.preset)
+    match = Match.from_config(league, blue=args.blue, yellow=args.yellow, seed=args.seed)
     t0 = time.perf_counter()
     result = match.run(seconds=args.seconds)
     wall = time.perf_counter() - t0
     frames = match.world.frame
 
-    world = World.from_config(args.league)
+    world = World(league)
     world.reset(seed=args.seed)
     world.set_all_wheel_speeds(np.tile([[30.0, 35.0]], (world.n_robots, 1)))
     t1 = time.perf_counter()
@@ -50,8 +58,9 @@ def main() -> None:
     replans = sum(s["replans"] for s in result.stats.values())
     plan_s = sum(s["planner_us_per_replan"] * s["replans"] for s in result.stats.values()) / 1e6
     print(
-        f"match: {result.league} {match.world.n_robots} robots, blue {args.blue} vs yellow "
-        f"{args.yellow}, seed {args.seed}, score {result.score['blue']}-{result.score['yellow']}"
+        f"match: {result.league} {match.world.n_robots} robots, preset {result.preset}, blue "
+        f"{args.blue} vs yellow {args.yellow}, seed {args.seed}, score "
+        f"{result.score['blue']}-{result.score['yellow']}"
     )
     print(
         f"  {result.sim_seconds:7.1f} s of play in {wall:6.2f} s wall: "

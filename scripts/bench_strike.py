@@ -9,6 +9,10 @@ Wilson intervals, the time to the touch, robot contacts per trial, distance driv
 time per replan and the count of each failure.
 
     python scripts/bench_strike.py [--trials 200] [--families open,wall] [--workers 2]
+                                   [--preset ideal|real]
+
+``--preset real``: the striker sees through its camera and estimator and drives through
+the radio's delay and the torque-limited motors of a robot of its own (README: presets).
 """
 
 from __future__ import annotations
@@ -27,14 +31,14 @@ from mirosot_sim.scenarios import StrikeRunner, strike_scenes  # noqa: E402
 from mirosot_sim.scenarios.stats import mean_ci, wilson  # noqa: E402
 from planners import accel, list_planners  # noqa: E402
 
-_RUNNERS: dict[str, StrikeRunner] = {}
+_RUNNERS: dict[tuple[str, str], StrikeRunner] = {}
 
 
 def _run(job):
-    name, family, seed = job
-    runner = _RUNNERS.get(name)
+    name, family, seed, preset = job
+    runner = _RUNNERS.get((name, preset))
     if runner is None:
-        runner = _RUNNERS[name] = StrikeRunner(name)
+        runner = _RUNNERS[(name, preset)] = StrikeRunner(name, preset=preset)
     scene = strike_scenes(1, family, first_seed=seed)[0]
     return runner.run(scene)
 
@@ -46,16 +50,20 @@ def main() -> None:
     ap.add_argument("--families", default="open,wall")
     ap.add_argument("--first-seed", type=int, default=0)
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--preset", default="ideal", help="ideal (default) or real, or a TOML path")
     args = ap.parse_args()
     names = [n.strip() for n in args.planners.split(",") if n.strip()]
     families = [f.strip() for f in args.families.split(",") if f.strip()]
     jobs = [
-        (n, f, s)
+        (n, f, s, args.preset)
         for n in names
         for f in families
         for s in range(args.first_seed, args.first_seed + args.trials)
     ]
-    print(f"kernels: {accel.describe()}; {len(jobs)} trials on {args.workers} worker(s)")
+    print(
+        f"preset: {args.preset}; kernels: {accel.describe()}; {len(jobs)} trials on "
+        f"{args.workers} worker(s)"
+    )
     t0 = time.perf_counter()
     results = []
     with ProcessPoolExecutor(max_workers=args.workers) as pool:

@@ -44,8 +44,15 @@ def test_paper_figures_writes_four_pngs_and_the_table(tmp_path):
 def test_benchmarks_run(tmp_path):
     out = run(str(SCRIPTS / "bench_physics.py"), "--frames", "60", "--repeat", "1")
     assert "middle" in out and "x bare" in out
-    out = run(str(SCRIPTS / "bench_match.py"), "--league", "small", "--seconds", "2")
-    assert "x real time" in out and "bare physics" in out
+    out = run(
+        str(SCRIPTS / "bench_match.py"), "--league", "small", "--seconds", "2", "--preset", "real"
+    )
+    assert "x real time" in out and "bare physics" in out and "preset real" in out
+    out = run(
+        str(SCRIPTS / "bench_strike.py"), "--trials", "2", "--families", "open",
+        "--planners", "bezier", "--workers", "1", "--preset", "real",
+    )  # fmt: skip
+    assert "preset: real" in out and "ok@15°" in out
     out = run(
         str(SCRIPTS / "bench_render.py"), "--seconds", "1", "--frames", "20", "--widths", "200"
     )

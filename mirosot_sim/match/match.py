@@ -28,7 +28,7 @@ from mirosot_sim.physics import World
 from mirosot_sim.referee import Referee
 from mirosot_sim.state import TEAMS, WorldState
 from mirosot_sim.team import Role, Team, drive, plan_teams
-from mirosot_sim.team.perception import Perception
+from mirosot_sim.team.perception import DriveModel, Perception
 from mirosot_sim.team.striking import strike_config
 from mirosot_sim.vision import Camera
 from planners.controller import ControllerConfig
@@ -88,8 +88,19 @@ class Match:
             self._camera = Camera(
                 n, vision, self.noise_xy, self.noise_th, self._camera_rng(), views=len(TEAMS)
             )
+            nb = world.team_sizes["blue"]
+            own = np.zeros((len(TEAMS), n), dtype=bool)
+            own[0, :nb], own[1, nb:] = True, True  # each team knows its own commands
+            spec = world.robot
+            model = DriveModel(
+                spec.wheel_radius,
+                spec.axle_length,
+                spec.motor_time_constant,
+                spec.max_wheel_accel,
+                preset.radio.delay_frames,
+            )
             self._perception = Perception(
-                preset.estimator, n, world.control_dt, vision.latency_frames, views=len(TEAMS)
+                preset.estimator, n, world.control_dt, vision.latency_frames, len(TEAMS), own, model
             )
         if preset.radio.delay_frames:
             self._radio = Radio(n, preset.radio.delay_frames)
@@ -261,6 +272,8 @@ class Match:
             if over is not None and t in over.wheels:
                 idx, vals = over.wheels[t]
                 setpoints[o + idx] = vals
+        if self._perception is not None:  # each team remembers what it sent
+            self._perception.sent(setpoints)
         if self._radio is not None:  # on their way: these act delay_frames from now
             setpoints = self._radio.send(setpoints)
         world.set_all_wheel_speeds(setpoints)

@@ -6,6 +6,11 @@ the last face) → ``controller.command`` with the strike speed → the world's 
 other robots stand or wander under random wheel commands. A trial ends at the striker's
 first touch of the ball (judged when the ball leaves its face), when another robot
 touches the ball first (void), when the striker stalls, or at the time limit.
+
+Under a preset other than ``ideal`` the striker's software sees what a team's does: its
+camera (delayed, noisy, missed detections), its estimator's output, and its commands
+reach it over the radio's delay (the same pipeline as a match's, ``mirosot_sim.match``);
+the world's drive and the robots' spread are the preset's too.
 """
 
 from __future__ import annotations
@@ -16,12 +21,16 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from mirosot_sim.config import LeagueConfig, load_league
+from mirosot_sim.config import LeagueConfig, load_league, with_preset
+from mirosot_sim.match.radio import Radio
 from mirosot_sim.physics import World
 from mirosot_sim.physics.contacts import BALL, EpisodeCounter
 from mirosot_sim.scenarios.strike import StrikeScene, StrikeSuite
+from mirosot_sim.team.perception import DriveModel, Perception
 from mirosot_sim.team.striking import FIELD_MARGIN, strike_config
+from mirosot_sim.vision import Camera
 from planners import StrikeConfig, WheelSpeedController, get_planner, strike_goal
+from planners.controller import ControllerConfig
 
 OUTCOMES = ("hit", "off_angle", "timeout", "stalled", "void")
 STALL_SECONDS = 1.5  # no progress for this long (m below) while not at the ball: stalled
@@ -63,20 +72,30 @@ class StrikeRunner:
         league: str | LeagueConfig = "middle",
         suite: StrikeSuite | None = None,
         strike: StrikeConfig | None = None,
+        preset: str | None = None,
     ) -> None:
         self.league = league if isinstance(league, LeagueConfig) else load_league(league)
+        if preset is not None:
+            self.league = with_preset(self.league, preset)
+        self.preset = self.league.preset.name
         self._worlds: dict[int, World] = {}
         world = self._world(0)
         spec = world.robot
         field = world.pitch.planner_field(FIELD_MARGIN)
         self.name = planner
         self.planner = get_planner(planner, **{**field, **(params or {})})
+        pre = self.league.preset
+        delay = pre.radio.delay_frames
         self.controller = WheelSpeedController(
             wheel_radius=spec.wheel_radius,
             axle_length=spec.axle_length,
             max_wheel_speed=spec.max_wheel_speed,
             max_accel=spec.max_accel,
+            # the pose predicted over the radio's delay as well (README: presets)
+            latency=ControllerConfig.latency + delay * world.control_dt,
         )
+        self._estimated = pre.vision.velocities == "estimated"
+        self._delay = delay
         self.suite = suite or StrikeSuite()
         self.strike = strike or strike_config(self.league)
 
@@ -85,9 +104,34 @@ class StrikeRunner:
             self._worlds[others] = World(self.league, blue=1, yellow=others)
         return self._worlds[others]
 
+    def _senses(self, world: World, seed: int):
+        """The striker's camera and estimator (or None: exact states) and its radio."""
+        pre, lg = self.league.preset, self.league
+        cam = est = None
+        if self._estimated:
+            rng = np.random.default_rng([seed, 0xC4])
+            noise = (lg.match.vision_noise_mm / 1000.0, math.radians(lg.match.vision_noise_deg))
+            cam = Camera(world.n_robots, pre.vision, *noise, rng, views=1)
+            own = np.zeros((1, world.n_robots), dtype=bool)
+            own[0, 0] = True  # the striker's software knows the striker's commands
+            spec = world.robot
+            model = DriveModel(
+                spec.wheel_radius,
+                spec.axle_length,
+                spec.motor_time_constant,
+                spec.max_wheel_accel,
+                self._delay,
+            )
+            est = Perception(
+                pre.estimator, world.n_robots, world.control_dt, pre.vision.latency_frames, 1,
+                own, model,
+            )  # fmt: skip
+        radio = Radio(1, self._delay) if self._delay else None
+        return cam, est, radio
+
     def run(self, scene: StrikeScene) -> StrikeResult:
         world = self._world(len(scene.others))
-        world.reset()
+        world.reset(seed=scene.seed)  # the robots' spread, where the preset has one
         world.place_ball(*scene.ball)
         x, y, th, v = scene.robot
         world.place_robot("blue", 0, x, y, th, speed=v)
@@ -104,13 +148,18 @@ class StrikeRunner:
         touch = None  # (frame, aim direction) of the striker's first touch
         episodes = EpisodeCounter()
         outcome, angle, t_touch = "timeout", math.nan, math.nan
+        cam, est, radio = self._senses(world, scene.seed)
         for frame in range(frames):
             s = world.state()
-            r = s.robots["blue"][0]
+            seen, ball = s.all_robots(), s.ball
+            if cam is not None:  # what the striker's software sees
+                poses, found = cam.capture(seen, ball)
+                views, balls = est.update(poses, found)
+                seen, ball = views[0], balls[0]
+            r = seen[0]
             start = (r[0], r[1], r[2], r[3] * math.cos(r[2]) + r[4] * math.sin(r[2]))
-            ball = s.ball
             if touch is None:
-                obstacles = np.vstack([s.robots["yellow"][:, :2], ball[None, :2]])
+                obstacles = np.vstack([seen[1:, :2], ball[None, :2]])
                 t0 = time.perf_counter()
                 goal, run_in, speed = strike_goal(start, ball, scene.aim, self.strike)
                 path = self.planner.plan(start, goal, obstacles, run_in=run_in, face=face)
@@ -118,6 +167,12 @@ class StrikeRunner:
                 plan_s += time.perf_counter() - t0
                 replans += 1
                 face = path.face
+                if est is not None:
+                    sent = np.zeros((world.n_robots, 2))
+                    sent[0] = left, right
+                    est.sent(sent)
+                if radio is not None:  # on its way: it acts delay frames from now
+                    left, right = radio.send(np.array([[left, right]]))[0]
                 world.set_wheel_speeds("blue", 0, left, right)
             for i in range(n_others):
                 if scene.wander[i] and s.t >= next_change[i]:
@@ -127,8 +182,9 @@ class StrikeRunner:
             world.step(1)
             c = world.contacts
             after = world.state()
+            was = s.robots["blue"][0]
             distance += math.hypot(
-                after.robots["blue"][0][0] - r[0], after.robots["blue"][0][1] - r[1]
+                after.robots["blue"][0][0] - was[0], after.robots["blue"][0][1] - was[1]
             )
             contacts += sum(1 for a, b in episodes.update(c) if a == 0 and b != BALL)
             if touch is None:

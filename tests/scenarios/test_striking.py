@@ -46,6 +46,19 @@ def test_the_ball_leaves_along_the_aim_from_any_heading(name, heading):
 
 
 @pytest.mark.parametrize("name", ["bezier_like", "bezier"])
+def test_the_strike_bounds_hold_under_the_real_preset(name):
+    """Through the camera's latency, noise and missed detections, the estimator, the radio's
+    delay, torque-limited motors and a robot of its own, the striker still sends the ball
+    within 15° of the aim, touching nobody, within 3 s."""
+    runner = StrikeRunner(name, league=LEAGUE, preset="real")
+    for heading in (0.0, -2.98, math.pi, 1.5):
+        for others in ((), ((0.226, -0.038), (-0.148, -0.277))):
+            r = runner.run(_scene(heading, others))
+            assert r.outcome == "hit" and abs(r.angle_deg) <= 15.0, (heading, others, r)
+            assert r.contacts == 0 and r.time_s < 3.0
+
+
+@pytest.mark.parametrize("name", ["bezier_like", "bezier"])
 def test_a_robot_sets_off_at_once_and_never_turns_back_on_the_way(name):
     """From rest, facing any way, and at speed either way: the robot moves off within
     0.2 s and its direction of travel changes at most once (a robot moving away from its
