@@ -59,6 +59,7 @@ def test_match_prints_a_summary_table():
         (["match", "--seconds", "nan"], "--seconds must be a finite number >= 0"),
         (["match", "--seed", "x"], "invalid int value: 'x'"),
         (["match", "--seed", "-1"], "--seed must be >= 0"),
+        (["match", "--preset", "nice"], "--preset: key 'preset' must be one of ideal, real"),
         (["match", "--colour", "red"], "unrecognized arguments: --colour red"),
         (["scene", "--seconds", "inf"], "--seconds must be between 0 and 86400"),
         (["kick"], "invalid choice: 'kick'"),

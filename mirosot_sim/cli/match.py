@@ -36,6 +36,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--seed", type=int, default=0, help="random seed (vision noise), default 0")
     p.add_argument(
+        "--preset",
+        default=None,
+        help="ideal or real (or a preset TOML path): vision, radio, motors and robots as "
+        "real teams get them (default: the league's, ideal)",
+    )
+    p.add_argument(
         "--json",
         action="store_true",
         help="print only the result, as JSON, to stdout (progress goes to stderr)",
@@ -72,6 +78,8 @@ def run(args: argparse.Namespace) -> int:
             yellow=args.yellow,
             seed=args.seed,
             record=args.replay is not None,
+            preset=args.preset,
+            preset_source="--preset",
         )
     try:
         result = watch(match, args) if args.watch else play(match, args.seconds)
@@ -138,7 +146,7 @@ def summary(result: MatchResult) -> str:
         f"{result.league} league  blue ({result.planners['blue']}) {s['blue']} - "
         f"{s['yellow']} yellow ({result.planners['yellow']})  "
         f"{clock(result.sim_seconds)} played in {result.wall_seconds:.1f} s "
-        f"({speed(result)} real time), seed {result.seed}"
+        f"({speed(result)} real time), seed {result.seed}, preset {result.preset}"
     )
     rows = []
     for t in TEAMS:

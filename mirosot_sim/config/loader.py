@@ -96,12 +96,16 @@ def load_league(league: str | Path) -> LeagueConfig:
     return cfg
 
 
-def with_preset(cfg: LeagueConfig, preset: str | Path | dict | PresetConfig) -> LeagueConfig:
+def with_preset(
+    cfg: LeagueConfig, preset: str | Path | dict | PresetConfig, where: str | None = None
+) -> LeagueConfig:
     """``cfg`` playing under another preset: a shipped name (``ideal``, ``real``), a preset
-    TOML path, a table of preset keys or a :class:`PresetConfig`."""
+    TOML path, a table of preset keys or a :class:`PresetConfig`. ``where``: what errors
+    name as the value's source (default: the league's file)."""
     if not isinstance(preset, PresetConfig):
-        where = cfg.source if cfg.source is not None else Path(f"{cfg.name}.toml")
-        preset = _part(PresetConfig, "presets", preset, where, "preset")
+        if where is None:
+            where = cfg.source if cfg.source is not None else Path(f"{cfg.name}.toml")
+        preset = _part(PresetConfig, "presets", preset, Path(where), "preset")
     out = dataclasses.replace(cfg, preset=preset)
     check_preset(preset, cfg.source or cfg.name)
     return out

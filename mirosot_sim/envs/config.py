@@ -60,6 +60,10 @@ class EnvConfig:
     frame_skip: int = 2  # control frames (1/60 s) per env step
     vision_noise_mm: float | None = None  # None: the league's
     vision_noise_deg: float | None = None
+    preset: str | None = None  # ideal, real or a preset TOML path; None: the league's
+    # per episode, draw friction, masses, latency, noise and the robots' spread from the
+    # preset's ranges (True), or from those ranges with some replaced ({key: (lo, hi)})
+    domain_randomisation: bool | dict = False
     half_seconds: float | None = None  # None: the league's
     episode_seconds: float | None = None  # None: to full time
     terminate_on_goal: bool = False
@@ -84,6 +88,11 @@ class EnvConfig:
         for key in ("planner", "opponent"):
             if not isinstance(getattr(self, key), str):
                 raise bad(key, "a planner name (or a comma list)")
+        if self.preset is not None and (not isinstance(self.preset, str) or not self.preset):
+            raise bad("preset", "None, 'ideal', 'real' or a preset .toml path")
+        dr = self.domain_randomisation
+        if not isinstance(dr, bool | dict):
+            raise bad("domain_randomisation", "True, False or a dict of {key: (low, high)}")
         for key in ("ego", "terminate_on_goal", "wander"):
             if not isinstance(getattr(self, key), bool):
                 raise bad(key, "True or False")

@@ -10,10 +10,11 @@ from typing import Any, ClassVar
 import gymnasium as gym
 import numpy as np
 
-from mirosot_sim.config import LeagueConfig, load_league
+from mirosot_sim.config import LeagueConfig, load_league, with_preset
 from mirosot_sim.envs.actions import ACTIONS
 from mirosot_sim.envs.config import EnvConfig, merge
 from mirosot_sim.envs.observations import Observer
+from mirosot_sim.envs.randomisation import draw, ranges
 from mirosot_sim.envs.rewards import RewardTracker
 from mirosot_sim.match import Command, Match
 from mirosot_sim.physics import World
@@ -21,8 +22,10 @@ from mirosot_sim.state import TEAMS
 
 
 def league_config(cfg: EnvConfig) -> LeagueConfig:
-    """The env's league with its overrides (half length, vision noise) applied."""
+    """The env's league with its overrides (preset, half length, vision noise) applied."""
     lg = load_league(cfg.league)
+    if cfg.preset is not None:
+        lg = with_preset(lg, cfg.preset, "env config")
     if cfg.half_seconds is not None:
         lg = dataclasses.replace(
             lg, rules=dataclasses.replace(lg.rules, half_seconds=cfg.half_seconds)
@@ -42,14 +45,25 @@ def other_team(team: str) -> str:
 
 
 class Camera:
-    """What the agent sees: the true state blurred by the league's vision noise, drawn from
-    the env's own seeded generator (the built-in teams have theirs)."""
+    """What the agent sees: under the ideal preset the true state blurred by the league's
+    vision noise, drawn from the env's own seeded generator (the built-in teams have
+    theirs); under a preset with a camera, what its team's camera and estimator make of
+    the scene (:meth:`Match.perceive`: the agent is its team's software), the robots'
+    wheel speeds as their encoders read them."""
 
     def __init__(self, lg: LeagueConfig):
         self.xy = lg.match.vision_noise_mm / 1000.0
         self.th = math.radians(lg.match.vision_noise_deg)
 
-    def look(self, match: Match, rng: np.random.Generator):
+    def look(self, match: Match, rng: np.random.Generator, team: str | None = None):
+        if match.estimates:
+            robots, balls = match.perceive()
+            s = match.world.state()
+            wheels = np.concatenate([s.wheels[t] for t in TEAMS])
+            if team is None:  # every team's view
+                return robots, balls, wheels
+            i = TEAMS.index(team)
+            return robots[i], balls[i], wheels
         s = match.world.state()
         robots, ball = s.all_robots(), s.ball
         wheels = np.concatenate([s.wheels[t] for t in TEAMS])
@@ -129,6 +143,10 @@ class MiroSotEnv(gym.Env):
         self.render_mode = render_mode
         self.config = cfg = merge(self.default_config(), overrides)
         lg = league_config(cfg)
+        self._league = lg  # as configured: domain randomisation draws from it per episode
+        dr = cfg.domain_randomisation
+        self._span = ranges(lg, dr if isinstance(dr, dict) else None) if dr else None
+        self.randomised: dict | None = None  # the values drawn for this episode
         team, other = cfg.team, other_team(cfg.team)
         sizes = {team: cfg.team_size, other: cfg.opponents}
         world = World(lg, blue=sizes["blue"], yellow=sizes["yellow"])
@@ -184,12 +202,30 @@ class MiroSotEnv(gym.Env):
         return self.match.referee.sides
 
     def _observe(self):
-        robots, ball, wheels = self.camera.look(self.match, self.np_random)
+        robots, ball, wheels = self.camera.look(self.match, self.np_random, self.team)
         return self.observer.observe(robots, ball, wheels, self.sides[self.team])
+
+    def _randomise(self) -> None:
+        """A new world and match for this episode's drawn physics, vision and robots (the
+        agent's spaces, actions and rewards carry over)."""
+        lg, self.randomised = draw(self._league, self.np_random, self._span)
+        cfg, old = self.config, self.match
+        world = World(lg, blue=old.world.team_sizes["blue"], yellow=old.world.team_sizes["yellow"])
+        match = Match(
+            world, {self.team: cfg.planner, self.other: cfg.opponent}, seed=0,
+            roles=self._roles(self.other),
+        )  # fmt: skip
+        self.match = self.actions.match = self.rewards.match = match
+        self.camera = Camera(lg)
+        if self._view is not None:
+            self._view.match = match
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
-        self.match.reset(int(self.np_random.integers(2**31 - 1)))
+        seed_match = int(self.np_random.integers(2**31 - 1))
+        if self._span is not None:
+            self._randomise()
+        self.match.reset(seed_match)
         self._place()
         self.rewards.reset()
         self._steps_done = 0
@@ -250,6 +286,8 @@ class MiroSotEnv(gym.Env):
             "score": {"for": score[self.team], "against": score[self.other]},
             "events": [e.to_dict() for e in events],
             "t": self.match.world.t,
+            "preset": self.match.preset,
+            **({} if self.randomised is None else {"randomisation": dict(self.randomised)}),
         }
 
     def close(self) -> None:

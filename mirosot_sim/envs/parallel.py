@@ -47,6 +47,10 @@ class MiroSotParallelEnv(ParallelEnv):
     def __init__(
         self, agents: list[str] | None = None, render_mode: str | None = None, **overrides: Any
     ):
+        if overrides.get("domain_randomisation"):
+            raise ValueError(
+                "parallel_env has no domain_randomisation yet: use the single-agent envs"
+            )
         for key in _NOT_HERE:
             if key in overrides:
                 raise ValueError(f"parallel_env has no key {key!r}: name the robots in 'agents'")
@@ -104,6 +108,13 @@ class MiroSotParallelEnv(ParallelEnv):
     def _observe(self) -> dict[str, Any]:
         robots, ball, wheels = self.camera.look(self.match, self.np_random)
         sides = self.match.referee.sides
+        if self.match.estimates:  # each agent through its own team's camera and estimator
+            views = {t: (robots[i], ball[i]) for i, t in enumerate(TEAMS)}
+            return {
+                a: self._observers[a].observe(*views[t], wheels, sides[t])
+                for a in self.agents
+                for t in (self._robot[a][0],)
+            }
         return {
             a: self._observers[a].observe(robots, ball, wheels, sides[self._robot[a][0]])
             for a in self.agents

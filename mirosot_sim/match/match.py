@@ -182,15 +182,17 @@ class Match:
         yellow_size: int | None = None,
         record: bool = False,
         preset: str | Path | None = None,
+        preset_source: str | None = None,
     ) -> Match:
         """A match in a league (name or TOML path) between two planners (registry names,
         one per team or one per robot); ``record``: keep a replay (``match.recorder``);
-        ``preset``: ``ideal``, ``real`` or a preset TOML path (None: the league's)."""
+        ``preset``: ``ideal``, ``real`` or a preset TOML path (None: the league's);
+        ``preset_source``: what an error in it is said to come from."""
         if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
             raise ValueError(f"seed must be a whole number >= 0, got {seed!r}")
         cfg = league if isinstance(league, LeagueConfig) else load_league(league)
         if preset is not None:
-            cfg = with_preset(cfg, preset)
+            cfg = with_preset(cfg, preset, preset_source)
         world = World(cfg, blue=blue_size, yellow=yellow_size)
         world.reset(seed=seed)
         return cls(world, {"blue": blue, "yellow": yellow}, seed=seed, record=record)
@@ -208,6 +210,11 @@ class Match:
             robots[:, 2] += noise[:-1, 2] * self.noise_th
             ball[:2] += noise[-1, :2] * self.noise_xy
         return robots, ball
+
+    @property
+    def estimates(self) -> bool:
+        """True where the teams see through a camera and an estimator (:meth:`perceive`)."""
+        return self._camera is not None
 
     def perceive(self) -> tuple[np.ndarray, np.ndarray]:
         """Each team's estimate of the scene now, from its camera: (2, N, 6) robots (blue

@@ -78,6 +78,7 @@ def match_meta(match) -> dict[str, Any]:
         "version": VERSION,
         "source": "match",
         "league": league_dict(world.league),
+        "preset": world.league.preset.name,  # its every value: league.preset
         "team_sizes": dict(world.team_sizes),
         "seed": match.seed,
         "planners": dict(match.planners),

@@ -47,6 +47,8 @@ VARIANTS = [
     ("MiroSot/Match3v3-v0", {"action_type": "target", "ego": True}),
     ("MiroSot/Match3v3-v0", {"team": "yellow", "controlled": (1, 2), "observation_type": "dict"}),
     ("MiroSot/Match5v5-v0", {"opponent": "straight", "frame_skip": 1, "vision_noise_mm": 0.0}),
+    ("MiroSot/Shoot-v0", {"preset": "real"}),
+    ("MiroSot/GoToBall-v0", {"preset": "real", "domain_randomisation": True}),
 ]
 
 
