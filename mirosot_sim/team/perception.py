@@ -19,7 +19,9 @@ their own robots they use the commands they sent. Here, at the control rate:
   the team plans from where things are now; the controller predicts its robots on over
   the radio delay and the motor lag.
 
-Several views (one per team) are filtered in one call, each on its own.
+Several views (one per team) are filtered in one call, each on its own. The arithmetic
+runs compiled (``perception_kernel``) where ``planners.accel`` is on; this module's numpy
+code is the reference tests hold it to.
 """
 
 from __future__ import annotations
@@ -30,6 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mirosot_sim.config import EstimatorConfig
+from planners import accel
 
 TWO_PI = 2 * math.pi
 
@@ -85,6 +88,7 @@ class Perception:
         self.live = np.zeros((views, n_robots + 1), dtype=bool)  # tracked since a detection
         self._robots = np.zeros((views, n_robots, 6))
         self._ball_now = np.zeros((views, 4))
+        self.compiled = accel.enabled()
         self.reset()
 
     def reset(self) -> None:
@@ -109,6 +113,15 @@ class Perception:
             return
         k = self.frames - 1  # the frame just perceived
         slots = len(self._line)
+        if self.compiled:
+            from mirosot_sim.team import perception_kernel as pk
+
+            pk.sent(
+                self._line, k % slots, (k + 1) % slots, np.asarray(setpoints, dtype=float),
+                self._wheels, self._gain, self._limit, m.wheel_radius, m.axle_length,
+                self._hist, (k + 1) % len(self._hist),
+            )  # fmt: skip
+            return
         self._line[k % slots] = setpoints
         acting = self._line[(k + 1) % slots]  # sent radio_delay frames ago
         w = self._wheels
@@ -131,6 +144,8 @@ class Perception:
         dt, n = self.dt, self.n
         now = self.frames
         pic = max(now - self.latency, 0)  # the frame the picture shows
+        if self.compiled:
+            return self._update_compiled(poses, seen, now, pic)
         pose, speed, ball = self.pose, self.speed, self.ball
         if pic > self._pic:  # a new picture: predict the tracks to its time (one frame on)
             before = speed.copy()
@@ -180,6 +195,21 @@ class Perception:
         bn[:, 2:] = ball[:, 2:]
         self.frames += 1
         return rob, bn
+
+    def _update_compiled(self, poses, seen, now: int, pic: int):
+        from mirosot_sim.team import perception_kernel as pk
+
+        h = len(self._hist)
+        ahead = np.arange(pic + 1, now + 1) % h
+        pk.update(
+            self.pose, self.speed, self.ball, self.live, poses, seen, self._a[0], self._a[2],
+            self._bv, self._bw, self._ab, self._bb, self.gate, self.dt, pic > self._pic,
+            self._hist, max(pic - 1, 0) % h, pic % h, ahead, self.model is not None, self.own,
+            self._robots, self._ball_now,
+        )  # fmt: skip
+        self._pic = pic
+        self.frames += 1
+        return self._robots, self._ball_now
 
 
 def _advance(pose: np.ndarray, start: np.ndarray, end: np.ndarray, dt: float) -> None:

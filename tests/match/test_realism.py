@@ -166,3 +166,73 @@ def test_the_controller_predicts_over_the_radio_delay():
     real = Match.from_config(REAL, seed=0)
     extra = REAL.preset.radio.delay_frames * real.world.control_dt
     assert real.controller.config.latency == pytest.approx(ideal.controller.config.latency + extra)
+
+
+def test_own_commands_fed_forward_track_a_robot_spinning_up_without_lag():
+    """A robot driven by set-points through the radio and the nominal motors: its team's
+    estimate (knowing the commands) follows its yaw rate to within a small fraction of
+    the rate, where one that does not know them lags by the filter's lag."""
+    from mirosot_sim.team.perception import DriveModel
+
+    dt, vision = 1 / 60, REAL.preset.vision
+    r, axle, tau, acc, delay = 0.025, 0.066, 0.03, 240.0, REAL.preset.radio.delay_frames
+    model = DriveModel(r, axle, tau, acc, delay)
+    cams = [Camera(1, vision, 0.0, 0.0, np.random.default_rng(0), views=1) for _ in range(2)]
+    own = [np.ones((1, 1), dtype=bool), np.zeros((1, 1), dtype=bool)]
+    ests = [
+        Perception(REAL.preset.estimator, 1, dt, vision.latency_frames, 1, o, model) for o in own
+    ]
+    line, wheels, pose = Radio(1, delay), np.zeros((1, 2)), np.zeros(3)
+    worst = [0.0, 0.0]
+    gain, limit = -math.expm1(-dt / tau), acc * dt
+    for k in range(90):
+        cmd = np.array([[-60.0, 60.0]]) if (k // 30) % 2 == 0 else np.array([[40.0, -40.0]])
+        v = r * wheels[0].sum() / 2
+        w = r * (wheels[0, 1] - wheels[0, 0]) / axle
+        truth = np.array(
+            [[pose[0], pose[1], pose[2], v * math.cos(pose[2]), v * math.sin(pose[2]), w]]
+        )
+        for i, (est, cam) in enumerate(zip(ests, cams, strict=True)):
+            rob, _ = est.update(*cam.capture(truth, np.zeros(4)))
+            est.sent(cmd)
+            if k > 10:
+                worst[i] = max(worst[i], abs(rob[0, 0, 5] - w))
+        acting = line.send(cmd)
+        wheels += np.clip((acting - wheels) * gain, -limit, limit)
+        w_new = r * (wheels[0, 1] - wheels[0, 0]) / axle
+        pose[2] += 0.5 * (w + w_new) * dt
+    top = 2 * r * 60.0 / axle  # 45 rad/s
+    assert worst[0] < 0.01 * top, worst  # knowing its commands
+    assert worst[1] > 0.2 * top  # not knowing them: the filter's lag
+
+
+def test_the_compiled_estimator_does_what_the_numpy_reference_does():
+    from mirosot_sim.team.perception import DriveModel
+
+    lg = REAL
+    vision = dataclasses.replace(lg.preset.vision, robot_dropout=0.2, ball_dropout=0.3)
+    own = np.zeros((2, 6), dtype=bool)
+    own[0, :3], own[1, 3:] = True, True
+    model = DriveModel(0.025, 0.066, 0.03, 240.0, 1)
+    outs = []
+    for on in (True, False):
+        est = Perception(lg.preset.estimator, 6, 1 / 60, 2, 2, own, model)
+        est.compiled = on  # numba is a dependency: the kernel runs even under MIROSOT_NUMPY
+        cam = Camera(6, vision, 0.001, 0.01, np.random.default_rng(4), views=2)
+        rng = np.random.default_rng(5)
+        rows = []
+        for k in range(200):
+            t = k / 60
+            robots = np.zeros((6, 6))
+            robots[:, 0] = np.linspace(-0.5, 0.5, 6) + 0.3 * np.sin(2 * t + np.arange(6))
+            robots[:, 1] = 0.3 * np.cos(1.5 * t + np.arange(6))
+            robots[:, 2] = 3 * t + np.arange(6)
+            if k == 100:
+                robots[2, :2] += 0.5  # a jump: that track restarts
+            ball = np.array([0.2 * math.sin(t), 0.1, 0.0, 0.0])
+            rob, bal = est.update(*cam.capture(robots, ball))
+            est.sent(rng.uniform(-80, 80, (6, 2)))
+            rows.append(np.concatenate([rob.ravel(), bal.ravel()]))
+        outs.append(np.array(rows))
+    assert est.compiled is False
+    np.testing.assert_allclose(outs[0], outs[1], rtol=0, atol=1e-9)
