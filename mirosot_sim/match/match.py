@@ -116,10 +116,11 @@ class Match:
             for k, v in params.get("controller", {}).items()
             if k not in ("wheel_radius", "axle_length", "max_wheel_speed", "max_accel")
         }
-        delay = world.league.preset.radio.delay_frames
-        if delay:
-            # the controller predicts its robot's pose over the radio's delay too (the
-            # estimator has already predicted over the camera's latency)
+        preset = world.league.preset
+        delay = preset.radio.delay_frames
+        if delay and preset.vision.velocities == "exact":
+            # no estimator to predict over the radio's delay: the controller does (with
+            # one, the estimate is already of when the commands will act)
             base = ctrl.get("latency", ControllerConfig.latency)
             ctrl["latency"] = base + delay * world.control_dt
         spec = world.robot

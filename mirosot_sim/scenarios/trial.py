@@ -91,8 +91,10 @@ class StrikeRunner:
             axle_length=spec.axle_length,
             max_wheel_speed=spec.max_wheel_speed,
             max_accel=spec.max_accel,
-            # the pose predicted over the radio's delay as well (README: presets)
-            latency=ControllerConfig.latency + delay * world.control_dt,
+            # without an estimator (which predicts over the radio's delay itself) the pose
+            # is predicted over the delay here (README: presets)
+            latency=ControllerConfig.latency
+            + (delay * world.control_dt if pre.vision.velocities == "exact" else 0.0),
         )
         self._estimated = pre.vision.velocities == "estimated"
         self._delay = delay

@@ -9,15 +9,16 @@ their own robots they use the commands they sent. Here, at the control rate:
   the pose by ``alpha`` × the residual and the rates by ``beta`` × residual / dt;
 - for its own robots the team feeds forward the change of speed and yaw rate that its
   commands should cause: it runs the nominal motor model on the set-points it sent,
-  delayed by the radio as it knows, so an accelerating or spinning robot is tracked
-  without the filter's lag, and a blocked one (the model's speed no longer changing)
-  converges to its measured rest;
+  each acting the radio's delay after it was sent, so an accelerating or spinning robot
+  is tracked without the filter's lag, and a blocked one (the model's speed no longer
+  changing) converges to its measured rest;
 - a missed detection coasts on the prediction; a jump larger than ``gate_cm`` in a frame
   (a robot put back by the referee) restarts that track at the detection, at rest;
-- the estimate of the picture's time is then predicted ``latency`` frames forward to now
-  (own robots with the speeds their commands give, the others at constant v and ω), so
-  the team plans from where things are now; the controller predicts its robots on over
-  the radio delay and the motor lag.
+- the estimate of the picture's time is then predicted forward over the camera's
+  latency and the radio's delay, to when the commands computed now will act (own robots
+  with the speeds the commands already on their way give, the others and the ball at
+  constant velocity), so the team plans from where things will be then; the controller
+  predicts its robots on over the motor lag.
 
 Several views (one per team) are filtered in one call, each on its own. The arithmetic
 runs compiled (``perception_kernel``) where ``planners.accel`` is on; this module's numpy
@@ -73,6 +74,7 @@ class Perception:
         model: DriveModel | None = None,
     ):
         self.n, self.dt, self.views, self.latency = n_robots, dt, views, latency_frames
+        self.delay = 0 if model is None else model.radio_delay_frames
         self.gate = cfg.gate_cm / 100.0
         self._a = np.array([cfg.robot_alpha, cfg.robot_alpha, cfg.heading_alpha])
         self._bv, self._bw = cfg.robot_beta / dt, cfg.heading_beta / dt
@@ -99,35 +101,35 @@ class Perception:
         self.live[...] = False
         self.frames = 0  # updates since the reset: the frame the team is at
         self._pic = -1  # the frame the last picture showed
-        d = 0 if self.model is None else self.model.radio_delay_frames
-        self._line = np.zeros((d + 1, self.n, 2))  # set-points on their way
-        self._wheels = np.zeros((self.n, 2))  # the model's wheel speeds, rad/s
-        # the model's [v, ω] at the start of each of the last latency + 2 frames
-        self._hist = np.zeros((self.latency + 2, self.n, 2))
+        # the model runs the radio's delay ahead of the frame: a set-point sent in frame k
+        # acts in frame k + delay, so the model's wheel speeds (rad/s) are those at the
+        # start of frame k + delay + 1 once it has been sent
+        self._wheels = np.zeros((self.n, 2))
+        # the model's [v, ω] at the start of each frame from the one before the picture's
+        # to delay frames past now (a ring)
+        self._hist = np.zeros((self.latency + self.delay + 2, self.n, 2))
 
     def sent(self, setpoints: np.ndarray) -> None:
-        """The (n_robots, 2) [left, right] set-points sent this frame (every team's; each
-        view uses its own robots'): the model's wheels advance over this frame."""
+        """The (n_robots, 2) [left, right] set-points sent this frame, after this frame's
+        :meth:`update` (every team's; each view uses its own robots'): the model's wheels
+        advance over the frame they will act in."""
         m = self.model
         if m is None:
             return
         k = self.frames - 1  # the frame just perceived
-        slots = len(self._line)
+        at = (k + 1 + self.delay) % len(self._hist)
         if self.compiled:
             from mirosot_sim.team import perception_kernel as pk
 
             pk.sent(
-                self._line, k % slots, (k + 1) % slots, np.asarray(setpoints, dtype=float),
-                self._wheels, self._gain, self._limit, m.wheel_radius, m.axle_length,
-                self._hist, (k + 1) % len(self._hist),
+                np.asarray(setpoints, dtype=float), self._wheels, self._gain, self._limit,
+                m.wheel_radius, m.axle_length, self._hist, at,
             )  # fmt: skip
             return
-        self._line[k % slots] = setpoints
-        acting = self._line[(k + 1) % slots]  # sent radio_delay frames ago
         w = self._wheels
-        w += np.clip((acting - w) * self._gain, -self._limit, self._limit)
+        w += np.clip((setpoints - w) * self._gain, -self._limit, self._limit)
         r = m.wheel_radius
-        h = self._hist[(k + 1) % len(self._hist)]
+        h = self._hist[at]
         h[:, 0] = r * (w[:, 0] + w[:, 1]) / 2
         h[:, 1] = r * (w[:, 1] - w[:, 0]) / m.axle_length
 
@@ -180,7 +182,7 @@ class Perception:
         _wrap(pose[..., 2])
         # predicted on to now: own robots at the speeds their commands give
         out_pose, out_speed = pose.copy(), speed
-        for j in range(pic + 1, now + 1):
+        for j in range(pic + 1, now + self.delay + 1):
             step_speed = speed + self._model_change(pic, j)
             _advance(out_pose, out_speed, step_speed, dt)
             out_speed = step_speed
@@ -191,7 +193,7 @@ class Perception:
         rob[..., 4] = out_speed[..., 0] * np.sin(out_pose[..., 2])
         rob[..., 5] = out_speed[..., 1]
         bn = self._ball_now
-        bn[:, :2] = ball[:, :2] + ball[:, 2:] * (now - pic) * dt
+        bn[:, :2] = ball[:, :2] + ball[:, 2:] * (now + self.delay - pic) * dt
         bn[:, 2:] = ball[:, 2:]
         self.frames += 1
         return rob, bn
@@ -200,7 +202,7 @@ class Perception:
         from mirosot_sim.team import perception_kernel as pk
 
         h = len(self._hist)
-        ahead = np.arange(pic + 1, now + 1) % h
+        ahead = np.arange(pic + 1, now + self.delay + 1) % h
         pk.update(
             self.pose, self.speed, self.ball, self.live, poses, seen, self._a[0], self._a[2],
             self._bv, self._bw, self._ab, self._bb, self.gate, self.dt, pic > self._pic,

@@ -100,16 +100,13 @@ def update(
 
 
 @_jit
-def sent(line, slot, acting_slot, setpoints, wheels, gain, limit, radius, axle, hist, h_next):
-    """``Perception.sent``: queue ``setpoints``, advance the model's wheels one frame on the
-    set-points acting now, record the modelled [v, ω] at ``hist[h_next]``."""
+def sent(setpoints, wheels, gain, limit, radius, axle, hist, at):
+    """``Perception.sent``: advance the model's wheels one frame on ``setpoints`` and record
+    the modelled [v, ω] at ``hist[at]``."""
     n = wheels.shape[0]
     for i in range(n):
         for w in range(2):
-            line[slot, i, w] = setpoints[i, w]
-    for i in range(n):
-        for w in range(2):
-            step = (line[acting_slot, i, w] - wheels[i, w]) * gain
+            step = (setpoints[i, w] - wheels[i, w]) * gain
             wheels[i, w] += min(max(step, -limit), limit)
-        hist[h_next, i, 0] = radius * (wheels[i, 0] + wheels[i, 1]) / 2
-        hist[h_next, i, 1] = radius * (wheels[i, 1] - wheels[i, 0]) / axle
+        hist[at, i, 0] = radius * (wheels[i, 0] + wheels[i, 1]) / 2
+        hist[at, i, 1] = radius * (wheels[i, 1] - wheels[i, 0]) / axle

@@ -161,17 +161,22 @@ def test_teams_see_estimates_not_the_truth_and_a_seed_replays_bit_for_bit():
     assert not np.array_equal(other.world.state().all_robots(), runs[0][0])
 
 
-def test_the_controller_predicts_over_the_radio_delay():
+def test_the_radio_delay_is_predicted_once():
+    """By the estimator, whose estimate is of when the commands act (real), or, where the
+    camera hands out exact velocities, by the controller."""
     ideal = Match.from_config("small", seed=0)
     real = Match.from_config(REAL, seed=0)
-    extra = REAL.preset.radio.delay_frames * real.world.control_dt
-    assert real.controller.config.latency == pytest.approx(ideal.controller.config.latency + extra)
+    base = ideal.controller.config.latency
+    assert real.controller.config.latency == base
+    assert real._perception.delay == REAL.preset.radio.delay_frames
+    exact = Match.from_config("small", seed=0, preset={"radio": {"delay_frames": 2}})
+    assert exact.controller.config.latency == pytest.approx(base + 2 * exact.world.control_dt)
 
 
 def test_own_commands_fed_forward_track_a_robot_spinning_up_without_lag():
     """A robot driven by set-points through the radio and the nominal motors: its team's
-    estimate (knowing the commands) follows its yaw rate to within a small fraction of
-    the rate, where one that does not know them lags by the filter's lag."""
+    estimate (knowing the commands) is its yaw rate when the commands sent now act, where
+    one that does not know them lags by the filter's lag."""
     from mirosot_sim.team.perception import DriveModel
 
     dt, vision = 1 / 60, REAL.preset.vision
@@ -183,7 +188,7 @@ def test_own_commands_fed_forward_track_a_robot_spinning_up_without_lag():
         Perception(REAL.preset.estimator, 1, dt, vision.latency_frames, 1, o, model) for o in own
     ]
     line, wheels, pose = Radio(1, delay), np.zeros((1, 2)), np.zeros(3)
-    worst = [0.0, 0.0]
+    rates, seen = [], [[], []]
     gain, limit = -math.expm1(-dt / tau), acc * dt
     for k in range(90):
         cmd = np.array([[-60.0, 60.0]]) if (k // 30) % 2 == 0 else np.array([[40.0, -40.0]])
@@ -192,16 +197,18 @@ def test_own_commands_fed_forward_track_a_robot_spinning_up_without_lag():
         truth = np.array(
             [[pose[0], pose[1], pose[2], v * math.cos(pose[2]), v * math.sin(pose[2]), w]]
         )
+        rates.append(w)
         for i, (est, cam) in enumerate(zip(ests, cams, strict=True)):
             rob, _ = est.update(*cam.capture(truth, np.zeros(4)))
             est.sent(cmd)
-            if k > 10:
-                worst[i] = max(worst[i], abs(rob[0, 0, 5] - w))
+            seen[i].append(rob[0, 0, 5])
         acting = line.send(cmd)
         wheels += np.clip((acting - wheels) * gain, -limit, limit)
         w_new = r * (wheels[0, 1] - wheels[0, 0]) / axle
         pose[2] += 0.5 * (w + w_new) * dt
     top = 2 * r * 60.0 / axle  # 45 rad/s
+    then = np.array(rates[10 + delay :])  # the rate when the commands sent at k act
+    worst = [float(np.abs(np.array(e[10 : len(e) - delay]) - then).max()) for e in seen]
     assert worst[0] < 0.01 * top, worst  # knowing its commands
     assert worst[1] > 0.2 * top  # not knowing them: the filter's lag
 
