@@ -48,14 +48,16 @@ def substep_velocities(snap, col_angle, col_omega, col_vel, dt, rims, vel):
 
 
 @_jit
-def loaded_substep(
-    snap, cp, ca, co, cv, wp, wa, wv, dt, half_axle, wheel, command, gain, limit,
-    radius, mgain, top, out,
-):  # fmt: skip
+def loaded_substep(snap, cols, params, wheel, command, per_wheel, out):
     """``drive.loaded_substep`` compiled: advance the motors one step and fill the write
     buffer ``out`` (bodies, stride) with every body's own state and each floor body where
     its contact point will be, turned to the robot's end-of-substep heading and moving at
-    the rim speed along it."""
+    the rim speed along it. ``cols``: snap columns of position, angle, angular velocity and
+    velocity, then out columns of position, angle and velocity; ``params``: [dt, half
+    axle, gain, limit]; ``per_wheel``: (3, n, 2) radius, motor gain, top speed (packed:
+    numba's dispatch costs per argument, eight calls a frame)."""
+    cp, ca, co, cv, wp, wa, wv = cols[0], cols[1], cols[2], cols[3], cols[4], cols[5], cols[6]
+    dt, half_axle, gain, limit = params[0], params[1], params[2], params[3]
     n = wheel.shape[0]
     for b in range(1 + n):
         out[b, wp] = snap[b, cp]
@@ -71,10 +73,11 @@ def loaded_substep(
         for w in range(2):
             side = 1.0 - 2.0 * w  # left wheel at +y in the robot frame
             x = wheel[i, w]
-            target = min(max(command[i, w] * mgain[i, w], -top[i, w]), top[i, w])
+            top = per_wheel[2, i, w]
+            target = min(max(command[i, w] * per_wheel[1, i, w], -top), top)
             x += min(max((target - x) * gain, -limit), limit)
             wheel[i, w] = x
-            rim = x * radius[i, w]
+            rim = x * per_wheel[0, i, w]
             f = 1 + n + 2 * i + w
             # pymunk moves every body before it solves: start the floor one step's travel
             # short of where the contact point will be, so that the two meet there

@@ -221,6 +221,8 @@ class World:
             self._io = BodyIO(self.space, _STATE_FIELDS, _LOADED_FIELDS, self._out)
             F = pb.BodyFields
             self._out_cols = (wcols[F.POSITION], wcols[F.ANGLE], wcols[F.VELOCITY])
+            ws = self.wheels  # packed for the kernel: its dispatch costs per argument
+            self._per_wheel = np.ascontiguousarray(np.stack([ws.radius, ws.gain, ws.top]))
         else:
             self._io = BodyIO(self.space, _STATE_FIELDS, pb.BodyFields.VELOCITY, self._vel)
         cols, stride = self._io.columns, self._io.stride
@@ -230,6 +232,8 @@ class World:
         self._col_angle, self._col_omega, self._col_vel = a, w, v
         self._col_pos = p
         self._robot_cols = np.array([p, p + 1, a, v, v + 1, w])  # -> [x, y, θ, vx, vy, ω]
+        if self.loaded:
+            self._kcols = np.array([p, a, w, v, *self._out_cols], dtype=np.int64)
         self._ball_cols = np.array([p, p + 1, v, v + 1])  # -> [x, y, vx, vy]
         self._floor_vel = self._vel[1 + n : 1 + 3 * n].reshape(n, 2, 2)  # [robot, wheel, xy]
         self._cs = np.zeros((n, 2))
@@ -252,10 +256,10 @@ class World:
             self._vel,
         )  # fmt: skip
         if self.loaded:
-            ws, cols, wc = self.wheels, self._cols4(), self._out_cols
+            ws, cols = self.wheels, self._cols4()
             kernels.loaded_substep(
-                self._snap, *cols, *wc, self.dt, 0.5, self._wheel.copy(), self._cmd, 0.0,
-                0.0, ws.radius, ws.gain, ws.top, self._out,
+                self._snap, self._kcols, np.zeros(4), self._wheel.copy(), self._cmd,
+                self._per_wheel, self._out,
             )  # fmt: skip
             kernels.rolling_wheels(
                 self._snap, *cols, 0.5, self._wheel, ws.radius, ws.rolls, self._reading.copy()
@@ -451,21 +455,15 @@ class World:
         if self.compiled:
             from . import kernels
 
-            fill, radius, mgain, top, rolls = (
-                kernels.loaded_substep,
-                ws.radius,
-                ws.gain,
-                ws.top,
-                ws.rolls,
-            )
+            fill, kcols, per_wheel = kernels.loaded_substep, self._kcols, self._per_wheel
+            params = np.array([dt, half, gain, limit])
             for j in range(k):
-                fill(snap, *cols, *wc, dt, half, wheel, cmd, gain, limit, radius, mgain, top,
-                     out)  # fmt: skip
+                fill(snap, kcols, params, wheel, cmd, per_wheel, out)
                 write()
                 log.t = t0 + j * dt
                 space_step(dt)
                 read()
-            kernels.rolling_wheels(snap, *cols, half, wheel, radius, rolls, self._reading)
+            kernels.rolling_wheels(snap, *cols, half, wheel, ws.radius, ws.rolls, self._reading)
             return
         for j in range(k):
             loaded_substep(snap, cols, wc, dt, half, wheel, cmd, gain, limit, ws, out)

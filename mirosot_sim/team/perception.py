@@ -91,6 +91,9 @@ class Perception:
         self._robots = np.zeros((views, n_robots, 6))
         self._ball_now = np.zeros((views, 4))
         self.compiled = accel.enabled()
+        self._gains = np.array(
+            [self._a[0], self._a[2], self._bv, self._bw, self._ab, self._bb, self.gate, dt]
+        )
         self.reset()
 
     def reset(self) -> None:
@@ -203,11 +206,13 @@ class Perception:
 
         h = len(self._hist)
         ahead = np.arange(pic + 1, now + self.delay + 1) % h
+        flags = np.array(
+            [pic > self._pic, max(pic - 1, 0) % h, pic % h, self.model is not None],
+            dtype=np.int64,
+        )
         pk.update(
-            self.pose, self.speed, self.ball, self.live, poses, seen, self._a[0], self._a[2],
-            self._bv, self._bw, self._ab, self._bb, self.gate, self.dt, pic > self._pic,
-            self._hist, max(pic - 1, 0) % h, pic % h, ahead, self.model is not None, self.own,
-            self._robots, self._ball_now,
+            self.pose, self.speed, self.ball, self.live, poses, seen, self._hist, ahead,
+            self.own, self._gains, flags, self._robots, self._ball_now,
         )  # fmt: skip
         self._pic = pic
         self.frames += 1

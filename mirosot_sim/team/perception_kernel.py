@@ -21,13 +21,17 @@ def _wrap(a):
 
 
 @_jit
-def update(
-    pose, speed, ball, live, poses, seen, a_xy, a_th, bv, bw, ab, bb, gate, dt, new_pic,
-    hist, h_prev, h_pic, ahead, use_model, own, out_rob, out_ball,
-):  # fmt: skip
+def update(pose, speed, ball, live, poses, seen, hist, ahead, own, gains, flags, out_rob, out_ball):
     """One frame of every track (see ``Perception.update``): predict to the picture's time
-    (``new_pic``), correct by the detections, predict ``ahead`` (ring indices of ``hist``
-    for the frames since the picture) to now into ``out_rob`` / ``out_ball``."""
+    (``flags[0]``: a new picture), correct by the detections, predict over ``ahead`` (ring
+    indices of ``hist`` for the frames after the picture's) into ``out_rob`` / ``out_ball``.
+    ``gains``: [α xy, α θ, β v / dt, β ω / dt, α ball, β ball / dt, gate, dt]; ``flags``:
+    [new picture, ring index before the picture's, the picture's, own commands fed]
+    (packed: numba's dispatch costs per argument)."""
+    a_xy, a_th, bv, bw, ab, bb, gate, dt = (
+        gains[0], gains[1], gains[2], gains[3], gains[4], gains[5], gains[6], gains[7]
+    )  # fmt: skip
+    new_pic, h_prev, h_pic, use_model = flags[0] != 0, flags[1], flags[2], flags[3] != 0
     views, n = pose.shape[0], pose.shape[1]
     for v in range(views):
         for i in range(n):

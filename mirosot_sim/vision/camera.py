@@ -36,7 +36,9 @@ class Camera:
     ):
         self.n, self.views, self.rng = n_robots, views, rng
         self.latency = vision.latency_frames
-        self._sigma = np.array([noise_xy, noise_xy, noise_theta])
+        sigma = np.tile([noise_xy, noise_xy, noise_theta], (n_robots + 1, 1))
+        sigma[-1, 2] = 0.0  # the ball has no heading
+        self._sigma, self._noisy = sigma, bool(sigma.any())
         rates = np.full(n_robots + 1, vision.robot_dropout)
         rates[-1] = vision.ball_dropout
         self._rates = rates
@@ -59,10 +61,8 @@ class Camera:
         poses, seen = self._poses[at], self._seen[at]
         poses[:, :-1] = robots[:, :3]
         poses[:, -1, :2] = ball[:2]
-        poses[:, -1, 2] = 0.0
-        if self._sigma.any():
+        if self._noisy:
             poses += self.rng.standard_normal(poses.shape) * self._sigma
-            poses[:, -1, 2] = 0.0
         if self._drops:
             np.greater_equal(self.rng.random(seen.shape), self._rates, out=seen)
         self.taken += 1
