@@ -127,3 +127,14 @@ def test_on_the_strike_suite_the_bezier_planner_hits_where_it_aims(strikes):
 def test_the_bezier_planner_beats_the_univector_baseline_on_the_same_scenes(strikes):
     ok = {n: sum(r.success(30) for r in rs if r.outcome != "void") for n, rs in strikes.items()}
     assert ok["bezier_like"] > ok["univector"]
+
+
+def test_on_the_strike_suite_under_real_the_bezier_planner_still_hits_where_it_aims():
+    """The suite's bounds under the real preset (camera, estimator, radio, torque-limited
+    motors, robots of their own), on half the scenes to keep the time down."""
+    runner = StrikeRunner("bezier_like", league=LEAGUE, preset="real")
+    results = [runner.run(s) for f in ("open", "wall") for s in strike_scenes(SUITE // 2, f)]
+    valid = [r for r in results if r.outcome != "void"]
+    p, lo, hi = wilson(sum(r.success(30) for r in valid), len(valid))
+    assert p >= 0.75, p
+    assert sum(r.contacts for r in valid) / len(valid) <= 0.15
