@@ -9,10 +9,12 @@ traction and side grip together inside one friction circle: the nonholonomic con
 (paper eq. 12) holds until the robot is pushed harder than the floor can hold, and then
 it skids. The wheel's speed follows its set-point whatever the load.
 
-``torque`` model (the real preset): two one-dimensional velocity constraints per wheel
-(pin joints whose anchors on the floor body lie 1 m from the contact point, across and
-along the heading): side grip capped at the friction limit, traction at the smaller of
-the motor's force (torque / wheel radius) and the friction limit. The motor model is
+``torque`` model (the real preset): one-dimensional velocity constraints (pin joints whose
+anchors on a floor body lie 1 m from the point they hold, along or across the heading):
+per wheel, traction capped at the smaller of the motor's force (torque / wheel radius)
+and the friction limit; per robot, side grip at the axle's centre capped at both tyres'
+friction limits (the wheels share one axle, so a side force at either contact point has
+no lever arm: one constraint there is the two wheels' side grip). The motor model is
 then the speed loop's reference: the wheel follows it with at most its motor's force, so
 a loaded wheel lags it and a robot held still by its set-point resists a push with up to
 its motors' force (a speed loop with integral action does the same). Where the motor is

@@ -161,18 +161,21 @@ class World:
                 floor = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
                 contact = (0.0, side * spec.axle_length / 2)
                 if self.torque:
-                    # side grip across the heading, then traction along it: one-dimensional
-                    # constraints, each with its own cap (set per wheel in reset)
-                    parts = [
-                        pymunk.PinJoint(floor, body, (0.0, _PIN_REACH), contact),
-                        pymunk.PinJoint(floor, body, (_PIN_REACH, 0.0), contact),
-                    ]
+                    # traction along the heading: a one-dimensional constraint with its own
+                    # cap (set per wheel in reset). Side grip: one constraint across the
+                    # heading at the axle's centre, from the left wheel's floor, capped at
+                    # both tyres' grip: the wheels share one axle, so a side force at either
+                    # contact point has no lever arm and the two are one constraint
+                    parts = [(pymunk.PinJoint(floor, body, (_PIN_REACH, 0.0), contact), 1.0)]
+                    if side > 0:
+                        side_grip = pymunk.PinJoint(floor, body, (0.0, _PIN_REACH), (0.0, 0.0))
+                        parts.insert(0, (side_grip, 2.0))
                 else:
-                    parts = [pymunk.PivotJoint(body, floor, contact, (0, 0))]
+                    parts = [(pymunk.PivotJoint(body, floor, contact, (0, 0)), 1.0)]
                 space.add(floor)
-                for joint in parts:
+                for joint, tyres in parts:
                     joint.max_bias = 0.0  # a velocity constraint only: no positional pull
-                    joint.max_force = spec.grip_force
+                    joint.max_force = tyres * spec.grip_force
                     joint.collide_bodies = False
                     space.add(joint)
                     joints.append(joint)
@@ -295,7 +298,8 @@ class World:
         for a in vars(self.wheels).values():
             a.flags.writeable = False
         if self.torque:  # each wheel's traction cap: its motor's force or its grip
-            for joint, cap in zip(self._joints[1::2], self.wheels.traction.ravel(), strict=True):
+            traction = [j for k, j in enumerate(self._joints) if k % 3]  # [side, left, right]
+            for joint, cap in zip(traction, self.wheels.traction.ravel(), strict=True):
                 joint.max_force = float(cap)
         self._bind_buffers()
         self.t, self.frame = 0.0, 0
