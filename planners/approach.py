@@ -23,10 +23,11 @@ it along the line before it drives on.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
-from .field import clamp_point
+from .field import clamp_point, keep_out_box, leave_box, with_plane
 
 TWO_PI = 2.0 * math.pi
 # Below this forward speed (m/s) a robot counts as at rest: its face is free.
@@ -55,7 +56,10 @@ def room_behind(gx: float, gy: float, gth: float, limits: tuple[float, float, fl
     """How far (m) the field extends behind (gx, gy) against the heading gth."""
     ux, uy = -math.cos(gth), -math.sin(gth)
     room = math.inf
-    xl, yl, cut = limits
+    xl, yl, cut, a, b, c = limits
+    d = a * ux + b * uy
+    if d > 1e-12:
+        room = (c - a * gx - b * gy) / d
     for lim, p, d in ((xl, gx, ux), (yl, gy, uy)):
         if d > 1e-12:
             room = min(room, (lim - p) / d)
@@ -76,15 +80,16 @@ def free_behind(
     length: float,
     obstacles: np.ndarray,
     clearance: float,
-    struck: float,
+    struck: np.ndarray | None = None,
 ) -> float:
     """How much of a run-in of ``length`` m behind (gx, gy) keeps ``clearance`` from every
-    obstacle but those within ``struck`` of the goal (the run-in is shortened, not bent)."""
+    obstacle but those it may touch at its goal (``struck``, see :func:`touchable`; the
+    run-in is shortened, not bent)."""
     ux, uy = math.cos(gth), math.sin(gth)
     for j in range(obstacles.shape[0]):
-        rx, ry = obstacles[j, 0] - gx, obstacles[j, 1] - gy
-        if rx * rx + ry * ry < struck * struck:
+        if struck is not None and struck[j]:
             continue
+        rx, ry = obstacles[j, 0] - gx, obstacles[j, 1] - gy
         back = -(rx * ux + ry * uy)  # how far behind the goal it stands
         lat = rx * uy - ry * ux
         if abs(lat) >= clearance:
@@ -104,10 +109,10 @@ def run_in_end(
     gy: float,
     gth: float,
     run_in: float,
-    limits: tuple[float, float, float] = (math.inf, math.inf, math.inf),
+    limits: tuple = (math.inf, math.inf, math.inf, 0.0, 0.0, math.inf),
     obstacles: np.ndarray | None = None,
     clearance: float = 0.0,
-    struck: float = 0.0,
+    struck: np.ndarray | None = None,
 ) -> tuple[float, float, float, bool]:
     """(E x, E y, run-in length used, direct) for a robot at (x0, y0) heading θ moving at
     v m/s; direct: the robot is in the funnel and approaches E in a straight segment. The
@@ -143,13 +148,11 @@ def choose_face(
     hysteresis: float,
     speed_cost: float,
     allow_reverse: bool,
-    gx: float = 0.0,
-    gy: float = 0.0,
-    struck: float = 0.0,
+    struck: np.ndarray | None = None,
 ) -> int:
     """+1 or -1: the face to drive on from (x0, y0) heading θ at forward speed v (m/s)
-    towards E = (ex, ey) (goal heading gth when E is where the robot stands). Obstacles
-    within ``struck`` of the goal (gx, gy) are what a strike touches: they block no face."""
+    towards E = (ex, ey) (goal heading gth when E is where the robot stands). What it may
+    touch at its goal (``struck``, see :func:`touchable`) blocks no face."""
     if not allow_reverse:
         return 1
     # the way to go: towards E, turning to the goal heading as E comes near (the direction
@@ -168,7 +171,7 @@ def choose_face(
             cost += hysteresis
         c, s = math.cos(heading), math.sin(heading)
         for j in range(obstacles.shape[0]):
-            if math.hypot(obstacles[j, 0] - gx, obstacles[j, 1] - gy) < struck:
+            if struck is not None and struck[j]:
                 continue
             ox, oy = obstacles[j, 0] - x0, obstacles[j, 1] - y0
             d = math.hypot(ox, oy)
@@ -180,29 +183,102 @@ def choose_face(
     return best
 
 
-def prepare(
-    starts: np.ndarray,
-    goals: np.ndarray,
-    obstacles: np.ndarray,
-    run_in: np.ndarray,
-    hints: np.ndarray,
-    cfg,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Goals kept on the field (B, 3), approach ends E (B, 3) [x, y, θg], run-in lengths
-    used (B,), faces (B,) and direct approaches (B,) for a batch, robot by robot (the
-    field planners' front end)."""
+# A robot that must turn round a keep-out box's corner is sent to a point this far (m)
+# inside the corner's region on both lines (more than the controller's arrival tolerance,
+# so it enters the region before it could stop short of it).
+CORNER_STEP = 0.04
+
+
+def robot_field(cfg, x0, y0, gx, gy, gth, run_in, keep):
+    """(goal x, goal y, goal heading, run-in, limits, box): a robot's goal moved onto the
+    field and out of its keep-out box, the limits its path keeps and the box itself.
+
+    The path keeps to one of the three half-planes round the box (in front, beside at
+    +y, beside at -y; see :mod:`planners.field`) that holds both the robot and its goal.
+    Where none does, the robot heads first for the corner between the box's front and the
+    side it must reach (or leave): that corner's point is its goal for now, facing the
+    real goal, without a run-in. A robot in the box leaves it by the front.
+    """
+    limits = cfg.field.limits
+    box = keep_out_box(cfg, keep)
+    gx, gy = leave_box(*clamp_point(gx, gy, limits), box)
+    side, front, half = box
+    if side == 0.0:
+        return gx, gy, gth, run_in, limits, box
+    planes = (
+        with_plane(limits, side, 0.0, front),  # in front
+        with_plane(limits, 0.0, -1.0, -half),  # beside, +y
+        with_plane(limits, 0.0, 1.0, -half),  # beside, -y
+    )
+    at = (side * x0 <= front, y0 >= half, y0 <= -half)
+    to = (side * gx <= front, gy >= half, gy <= -half)
+    if not any(at):  # in the box
+        gx, gy = clamp_point(gx, gy, planes[0])
+        return gx, gy, gth, run_in, planes[0], box
+    for k in range(3):
+        if at[k] and to[k]:
+            return gx, gy, gth, run_in, planes[k], box
+    if at[0]:  # in front: round the corner on the goal's side
+        sy, plane = (1.0 if to[1] else -1.0), planes[0]
+    else:  # beside: round the corner on its own side
+        sy, plane = (1.0 if at[1] else -1.0), planes[1 if at[1] else 2]
+    wx, wy = side * (front - CORNER_STEP), sy * (half + CORNER_STEP)
+    return wx, wy, math.atan2(gy - wy, gx - wx), 0.0, plane, box
+
+
+class Prepared(NamedTuple):
+    """What :func:`prepare` decides per robot, (B, ...) each."""
+
+    goals: np.ndarray  # (B, 3) the goals kept on the field and out of the keep-out box
+    ends: np.ndarray  # (B, 3) approach ends E [x, y, θg]
+    lengths: np.ndarray  # (B,) run-in lengths used (m)
+    faces: np.ndarray  # (B,) ±1
+    direct: np.ndarray  # (B,) in the run-in's funnel: straight onto the line
+    fields: list  # B (limits, box) pairs
+    struck: list  # B (k,) masks: what each may touch at its goal (:func:`touchable`)
+
+
+def touchable(obstacles: np.ndarray, gx: float, gy: float, touch: int, radius: float, reach: float):
+    """(k,) which obstacles a robot may touch at its goal (gx, gy), of the last ``touch``:
+    the ball it plays (the last) if centred within ``radius`` of the goal, and the robots
+    contesting it (before the ball) if within ``reach`` (what it pushes to get there)."""
+    k = obstacles.shape[0]
+    out = np.zeros(k, dtype=bool)
+    for j in range(max(k - touch, 0), k):
+        r = radius if j == k - 1 else reach
+        out[j] = math.hypot(obstacles[j, 0] - gx, obstacles[j, 1] - gy) < r
+    return out
+
+
+def prepare(req, cfg) -> Prepared:
+    """The field planners' front end, robot by robot: goals, approach ends, run-ins,
+    faces and fields of a validated request."""
+    starts, goals, obstacles, run_in, hints = (
+        req.starts,
+        req.goals,
+        req.obstacles,
+        req.run_in,
+        req.faces,
+    )
+    keep_out, touch = req.keep_out, req.touch
     B = starts.shape[0]
+    struck = []
     ends, lengths, faces = np.empty((B, 3)), np.empty(B), np.empty(B, dtype=np.intp)
     direct = np.zeros(B, dtype=bool)
     kept = np.array(goals, dtype=np.float64)
     allow = bool(getattr(cfg, "allow_reverse", True))
-    limits = cfg.field.limits
+    fields = []
     for b in range(B):
         x0, y0, th, v = (float(a) for a in starts[b])
-        gx, gy = clamp_point(float(goals[b, 0]), float(goals[b, 1]), limits)
-        gth = float(goals[b, 2])
-        kept[b, :2] = gx, gy
-        struck = cfg.strike_radius
+        keep = 0 if keep_out is None else int(keep_out[b])
+        gx, gy, gth, length, limits, box = robot_field(
+            cfg, x0, y0, *(float(a) for a in goals[b]), float(run_in[b]), keep
+        )
+        fields.append((limits, box))
+        kept[b] = gx, gy, gth
+        struck.append(
+            touchable(obstacles[b], gx, gy, int(touch[b]), cfg.strike_radius, cfg.clearance)
+        )
         ex, ey, lengths[b], direct[b] = run_in_end(
             x0,
             y0,
@@ -211,11 +287,11 @@ def prepare(
             gx,
             gy,
             gth,
-            float(run_in[b]),
+            length,
             limits,
             obstacles[b],
             cfg.clearance,
-            struck,
+            struck[b],
         )
         ends[b] = ex, ey, gth
         faces[b] = choose_face(
@@ -232,8 +308,6 @@ def prepare(
             cfg.face_hysteresis,
             cfg.face_speed_cost,
             allow,
-            gx,
-            gy,
-            struck,
+            struck[b],
         )
-    return kept, ends, lengths, faces, direct
+    return Prepared(kept, ends, lengths, faces, direct, fields, struck)

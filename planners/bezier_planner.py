@@ -44,7 +44,7 @@ import numpy as np
 
 from . import accel
 from . import clearance as rules
-from .approach import choose_face, free_behind, run_in_end
+from .approach import choose_face, free_behind, robot_field, run_in_end, touchable
 from .base import ClearanceConfig, Planner, Request
 from .bezier import bernstein_like_derivatives, check_lambda
 from .field import clamp_point
@@ -200,18 +200,28 @@ def _closest(points: np.ndarray, obstacles: np.ndarray, mask: np.ndarray):
     return idx, d2[idx, np.arange(obstacles.shape[0])]
 
 
-def plan_one(cfg: BezierConfig, lam: float, start, goal, run_in: float, hint: int, obs):
-    """One robot's path as a dict of PathBatch row arrays (see :func:`_plan_reference`)."""
+def plan_one(
+    cfg: BezierConfig,
+    lam: float,
+    start,
+    goal,
+    run_in: float,
+    hint: int,
+    obs,
+    keep: int = 0,
+    touch: int = 0,
+):
+    """One robot's path as a dict of PathBatch row arrays (see :func:`_plan_reference`);
+    keep: the side of the goal area it keeps out of (0: none); touch: how many of the last
+    obstacles it may touch at its goal (the ball it plays and what contests it)."""
     m, R = cfg.num_points, cfg.clearance
-    limits = cfg.field.limits
     x0, y0, th, v = (float(a) for a in start)
-    gx, gy = clamp_point(float(goal[0]), float(goal[1]), limits)
-    gth = float(goal[2])
-    G = np.array([gx, gy])
-    struck_r = cfg.strike_radius
-    ex, ey, length, direct = run_in_end(
-        x0, y0, th, v, gx, gy, gth, run_in, limits, obs, R, struck_r
+    gx, gy, gth, run_in, limits, box = robot_field(
+        cfg, x0, y0, float(goal[0]), float(goal[1]), float(goal[2]), run_in, keep
     )
+    G = np.array([gx, gy])
+    struck = touchable(obs, gx, gy, touch, cfg.strike_radius, R)
+    ex, ey, length, direct = run_in_end(x0, y0, th, v, gx, gy, gth, run_in, limits, obs, R, struck)
     face = choose_face(
         th,
         v,
@@ -226,9 +236,7 @@ def plan_one(cfg: BezierConfig, lam: float, start, goal, run_in: float, hint: in
         cfg.face_hysteresis,
         cfg.face_speed_cost,
         cfg.allow_reverse,
-        gx,
-        gy,
-        struck_r,
+        struck,
     )
 
     # --- the polygon without obstacles: robot, point ahead, point behind, E
@@ -245,7 +253,7 @@ def plan_one(cfg: BezierConfig, lam: float, start, goal, run_in: float, hint: in
     elif cfg.use_goal_heading:
         d_b = min(cfg.behind_distance, cfg.behind_max_fraction * dist)
         # like the run-in, the hitting-angle point stays clear of obstacles behind E
-        d_b = max(free_behind(ex, ey, gth, d_b, obs, R - cfg.margin, struck_r), 0.25 * d_b)
+        d_b = max(free_behind(ex, ey, gth, d_b, obs, R - cfg.margin, struck), 0.25 * d_b)
         behind = [
             np.array(
                 clamp_point(ex - f * d_b * math.cos(gth), ey - f * d_b * math.sin(gth), limits)
@@ -253,7 +261,7 @@ def plan_one(cfg: BezierConfig, lam: float, start, goal, run_in: float, hint: in
             for f in ((2.0, 1.0) if cfg.straight_end else (1.0,))
         ]
         tail = [*behind, E]
-    need, struck = rules.required(P0, G, obs, R, cfg.strike_radius)
+    need, struck = rules.required(P0, obs, R, struck, cfg.margin)
     free_start = abs(v) < cfg.free_start_speed  # it can still turn on the spot
 
     # --- obstacles near the way become control points, in the order the way passes them
@@ -348,9 +356,10 @@ def plan_one(cfg: BezierConfig, lam: float, start, goal, run_in: float, hint: in
     headings = np.concatenate([heading, np.full(run.shape[0], math.atan2(gy - ey, gx - ex))])
     seg = np.hypot(*np.diff(points, axis=0).T)
     s = np.concatenate([[0.0], np.cumsum(seg)])
-    clear, dmin, tight, blocked = rules.report(points, s, obs, need, struck, G, R, cfg.margin)
+    clear, dmin, tight, blocked = rules.report(points, s, obs, need, struck, G, R, cfg.margin, box)
     run_at = 0.0 if direct else (float(s[m - 1]) if run.shape[0] else math.inf)
     return dict(
+        goal=np.array([gx, gy, gth]),
         points=points,
         s=s,
         curvature=curvature,
@@ -373,7 +382,11 @@ def _plan_reference(cfg: BezierConfig, lams: np.ndarray, req: Request, name: str
     M = cfg.num_points + cfg.run_in_points
     N = polygon_width(cfg)
     out = empty_batch(
-        B, M, goal=req.goals, control_points=np.zeros((B, N, 2)), order=np.zeros(B, dtype=np.intp)
+        B,
+        M,
+        goal=req.goals.copy(),
+        control_points=np.zeros((B, N, 2)),
+        order=np.zeros(B, dtype=np.intp),
     )
     for b in range(B):
         row = plan_one(
@@ -384,7 +397,10 @@ def _plan_reference(cfg: BezierConfig, lams: np.ndarray, req: Request, name: str
             float(req.run_in[b]),
             int(req.faces[b]),
             req.obstacles[b],
+            int(req.keep_out[b]),
+            int(req.touch[b]),
         )
+        out["goal"][b] = row["goal"]
         c = row["points"].shape[0]
         for key in ("points", "s", "heading"):
             out[key][b, :c], out[key][b, c:] = row[key], row[key][-1]
@@ -449,7 +465,7 @@ class BezierPlanner(Planner):
         return _plan_reference(self.config, lams, req, self.name)
 
 
-_REQ_FIELDS = ("starts", "goals", "obstacles", "run_in", "faces")
+_REQ_FIELDS = ("starts", "goals", "obstacles", "run_in", "faces", "keep_out", "touch")
 
 
 class BezierLikePlanner(BezierPlanner):

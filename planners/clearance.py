@@ -4,13 +4,17 @@ A path (a polyline of samples) must keep ``clearance`` R = robot radius + obstac
 + margin from every obstacle centre, with three refinements a robot needs:
 
 - an obstacle the robot already touches (closer than R to the start) may not come closer
-  than it is now, less ``NEAR_SLACK``: the path must lead away from it, not through it;
-- an obstacle centred within ``strike_radius`` of the goal is what the robot goes to
-  (the ball it strikes or plays: no robot can stand that close to a goal pose) and is not
-  checked where the path is within R of the goal: touching it there is the point;
+  than it is now, less ``NEAR_SLACK``, nor (when their bounding circles are still apart)
+  closer than the circles' touching distance R - margin: the path must lead away from it,
+  not through it, and replanning frame after frame cannot creep it into contact;
+- the ball the robot plays (given apart from the robots, and centred within
+  ``strike_radius`` of the goal), and what the caller says contests it, are not checked
+  where the path is within R of the goal: touching them there is the point;
 - samples are checked with the polyline allowance h²/4 (h the longest segment): if every
   sample is at least sqrt(r² + h²/4) from an obstacle, every point of the polyline is at
-  least r from it.
+  least r from it;
+- a field robot's path may not enter its own goal area's keep-out box (see
+  :mod:`planners.field`) once it is outside it (a robot inside leaves it first).
 
 ``clear``: no sample breaks a rule; ``tight_s``: the arc length (m) of the first sample
 that does (inf when clear); ``blocked_s``: the arc length of the first sample that breaks
@@ -40,17 +44,20 @@ FAR = 2.0
 
 def required(
     start: np.ndarray,
-    goal: np.ndarray,
     obstacles: np.ndarray,
     clearance: float,
-    strike_radius: float,
+    struck: np.ndarray | None = None,
+    margin: float = 0.0,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Per obstacle: the distance a path must keep (k,) and whether it is the one the
-    robot goes to (k,)."""
+    """Per obstacle: the distance a path must keep (k,), and (k,) whether the robot may
+    touch it at its goal (``struck``, see :func:`planners.approach.touchable`; None:
+    none)."""
     d0 = np.hypot(obstacles[:, 0] - start[0], obstacles[:, 1] - start[1])
-    need = np.where(d0 < clearance, np.maximum(d0 - NEAR_SLACK, 0.0), clearance)
-    dg = np.hypot(obstacles[:, 0] - goal[0], obstacles[:, 1] - goal[1])
-    return need, dg < strike_radius
+    floor = np.where(d0 >= clearance - margin, clearance - margin, 0.0)
+    need = np.where(d0 < clearance, np.maximum(d0 - NEAR_SLACK, floor), clearance)
+    if struck is None:
+        struck = np.zeros(obstacles.shape[0], dtype=bool)
+    return need, struck
 
 
 def checked(points: np.ndarray, goal: np.ndarray, struck: np.ndarray, clearance: float):
@@ -68,10 +75,15 @@ def report(
     goal: np.ndarray,
     clearance: float,
     margin: float,
+    box=(0.0, math.inf, 0.0),
 ) -> tuple[bool, float, float, float]:
     """(clear, min_clearance m, tight_s m, blocked_s m) of one polyline (m, 2) with arc
-    lengths s."""
+    lengths s, which must also keep out of the keep-out ``box`` (side, front, half width)."""
+    m = points.shape[0]
+    into = entering(points, box)  # entering the box is tight and blocked at once
     if obstacles.shape[0] == 0:
+        if into < m:
+            return False, math.inf, float(s[into]), float(s[into])
         return True, math.inf, math.inf, math.inf
     h = np.hypot(*np.diff(points, axis=0).T)
     allow = 0.25 * float(h.max()) ** 2 if h.size else 0.0
@@ -82,10 +94,40 @@ def report(
     if dmin >= FAR * clearance:
         dmin = math.inf
     tight = np.flatnonzero(((d2 < need[None, :] ** 2 + allow) & mask).any(1))
-    if tight.size == 0:
+    first_tight = min(int(tight[0]) if tight.size else m, into)
+    if first_tight == m:
         return True, dmin, math.inf, math.inf
-    touch = np.minimum(
-        need - (NEAR_SLACK_BLOCKED - NEAR_SLACK) * (need < clearance), clearance - margin
+    # the bounding circles' touching distance, or less than the robot stands now
+    apart = clearance - margin
+    touch = np.where(
+        need >= apart, apart, np.maximum(need - (NEAR_SLACK_BLOCKED - NEAR_SLACK), 0.0)
     )
     rows = np.flatnonzero(((d2 < touch[None, :] ** 2 + allow) & mask).any(1))
-    return False, dmin, float(s[tight[0]]), float(s[rows[0]]) if rows.size else math.inf
+    first_blocked = min(int(rows[0]) if rows.size else m, into)
+    blocked = float(s[first_blocked]) if first_blocked < m else math.inf
+    return False, dmin, float(s[first_tight]), blocked
+
+
+def entering(points: np.ndarray, box) -> int:
+    """Index of the first sample inside the keep-out box after one outside it (the
+    number of samples when there is none)."""
+    side, front, half = box
+    m = points.shape[0]
+    if side == 0.0:
+        return m
+    inside = (side * points[:, 0] > front) & (np.abs(points[:, 1]) < half)
+    out = np.flatnonzero(~inside)
+    if out.size == 0:
+        return m  # it never leaves: it is leaving (the team takes it out)
+    later = np.flatnonzero(inside[out[0] :])
+    return int(out[0] + later[0]) if later.size else m
+
+
+def entering_any(paths: np.ndarray, box) -> np.ndarray:
+    """(C,) which of C polylines (C, m, 2) enter the keep-out box (see :func:`entering`)."""
+    side, front, half = box
+    if side == 0.0:
+        return np.zeros(paths.shape[0], dtype=bool)
+    inside = (side * paths[..., 0] > front) & (np.abs(paths[..., 1]) < half)
+    left = np.logical_or.accumulate(~inside, axis=1)  # has been outside by then
+    return (inside & left).any(1)

@@ -45,9 +45,12 @@ def test_benchmarks_run(tmp_path):
     out = run(str(SCRIPTS / "bench_physics.py"), "--frames", "60", "--repeat", "1")
     assert "middle" in out and "x bare" in out
     out = run(
-        str(SCRIPTS / "bench_match.py"), "--league", "small", "--seconds", "2", "--preset", "real"
-    )
-    assert "x real time" in out and "bare physics" in out and "preset real" in out
+        str(SCRIPTS / "bench_match.py"), "--league", "small", "--seconds", "1",
+        "--seeds", "1,2", "--preset", "real",
+    )  # fmt: skip
+    assert "x real time" in out and "bare physics" in out and "mean over 2 matches" in out
+    assert "preset real" in out and "per 10 min of play" in out and "opponent contacts" in out
+    assert "not-clear paths" in out and "separations" in out
     out = run(
         str(SCRIPTS / "bench_strike.py"), "--trials", "2", "--families", "open",
         "--planners", "bezier", "--workers", "1", "--preset", "real",
@@ -67,6 +70,8 @@ def test_benchmarks_run(tmp_path):
     )  # fmt: skip
     assert "Match3v3-v0" in out and "async x 2" in out and "x rSoccer" in out
     assert "rendering:" in out and "frames/s" in out
+    out = run(str(SCRIPTS / "bench_batch.py"), "--trials", "2", "--planners", "straight")
+    assert "trials/s" in out and "vs 1 worker" in out and "DIFFERENT" not in out
     out = run(str(SCRIPTS / "bench_planners.py"), "--repeats", "3")
     assert "kernels:" in out and "bezier_like" in out and "joint call" in out
     if "compiled by numba" in out:  # the numpy reference is timed beside the kernels

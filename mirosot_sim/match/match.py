@@ -26,10 +26,11 @@ from mirosot_sim.match.result import MatchResult
 from mirosot_sim.match.stats import StatsKeeper
 from mirosot_sim.physics import World
 from mirosot_sim.referee import Referee
-from mirosot_sim.state import TEAMS, WorldState
+from mirosot_sim.state import TEAMS, GameState, WorldState
 from mirosot_sim.team import Role, Team, drive, plan_teams
 from mirosot_sim.team.perception import DriveModel, Perception
 from mirosot_sim.team.striking import strike_config
+from mirosot_sim.team.team import planner_names
 from mirosot_sim.vision import Camera
 from planners.controller import ControllerConfig
 from planners.warmup import warm_up
@@ -48,12 +49,16 @@ class Match:
         planner_params: dict[str, dict] | None = None,
         record: bool = False,
         roles: dict[str, Sequence[Role]] | None = None,
+        team_params: dict[str, dict] | None = None,
     ):
         self.world = world
         self.seed = seed
         self.rng = np.random.default_rng(seed)
         params = planner_params if planner_params is not None else load_planner_params()
         self.planner_params = self._params = params
+        # parameters that belong to a team, not to a planner name: two configurations of
+        # one planner can play each other (applied to each of that team's planners)
+        self.team_params = {t: dict(v) for t, v in (team_params or {}).items() if v}
         self._roles = dict(roles or {})  # fixed roles per team (drills), else assigned
         lg = world.league
         self.planners = {
@@ -110,10 +115,12 @@ class Match:
 
     def _build_teams(self) -> None:
         """Fresh teams and statistics (cheap: the compiled kernels are shared, not rebuilt)."""
-        world, params = self.world, self._params
+        world, base = self.world, self._params
+        planners = self._planner_specs
+        params = {t: _with_team_params(base, planners[t], self.team_params.get(t)) for t in TEAMS}
         ctrl = {
             k: v
-            for k, v in params.get("controller", {}).items()
+            for k, v in base.get("controller", {}).items()
             if k not in ("wheel_radius", "axle_length", "max_wheel_speed", "max_accel")
         }
         preset = world.league.preset
@@ -121,8 +128,8 @@ class Match:
         if delay and preset.vision.velocities == "exact":
             # no estimator to predict over the radio's delay: the controller does (with
             # one, the estimate is already of when the commands will act)
-            base = ctrl.get("latency", ControllerConfig.latency)
-            ctrl["latency"] = base + delay * world.control_dt
+            latency = ctrl.get("latency", ControllerConfig.latency)
+            ctrl["latency"] = latency + delay * world.control_dt
         spec = world.robot
         self.teams = {
             t: Team(
@@ -133,7 +140,7 @@ class Match:
                 world.ball_radius,
                 world.league.ball.rolling_resistance,
                 self._planner_specs[t],
-                params,
+                params[t],
                 ctrl,
                 strike_config(world.league),
                 roles=self._roles.get(t),
@@ -142,7 +149,12 @@ class Match:
         }
         self.controller = self.teams["blue"].controller  # same robots: one controller
         self.stats = StatsKeeper(
-            world.pitch, world.team_sizes, spec.size, spec.radius, world.ball_radius
+            world.pitch,
+            world.team_sizes,
+            spec.size,
+            spec.radius,
+            world.ball_radius,
+            world.control_dt,
         )
 
     def reset(self, seed: int | None = None) -> WorldState:
@@ -184,23 +196,45 @@ class Match:
         record: bool = False,
         preset: str | Path | None = None,
         preset_source: str | None = None,
+        blue_params: dict | None = None,
+        yellow_params: dict | None = None,
     ) -> Match:
         """A match in a league (name or TOML path) between two planners (registry names,
-        one per team or one per robot); ``record``: keep a replay (``match.recorder``);
-        ``preset``: ``ideal``, ``real`` or a preset TOML path (None: the league's);
-        ``preset_source``: what an error in it is said to come from."""
+        one per team or one per robot, or one ``name:key=value`` spec per team such as
+        ``"bezier_like:lam=-0.8"``); ``blue_params`` / ``yellow_params``: parameters of
+        that team's planners, over the shipped ones; ``record``: keep a replay
+        (``match.recorder``); ``preset``: ``ideal``, ``real`` or a preset TOML path (None:
+        the league's); ``preset_source``: what an error in it is said to come from."""
         if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
             raise ValueError(f"seed must be a whole number >= 0, got {seed!r}")
+        blue, blue_params = _spec(blue, blue_params)
+        yellow, yellow_params = _spec(yellow, yellow_params)
+        for team, spec in (("blue", blue), ("yellow", yellow)):  # before the slow build
+            names = spec.split(",") if isinstance(spec, str) else list(spec)
+            planner_names(spec, len(names), team)
         cfg = league if isinstance(league, LeagueConfig) else load_league(league)
         if preset is not None:
             cfg = with_preset(cfg, preset, preset_source)
         world = World(cfg, blue=blue_size, yellow=yellow_size)
         world.reset(seed=seed)
-        return cls(world, {"blue": blue, "yellow": yellow}, seed=seed, record=record)
+        team_params = {"blue": blue_params or {}, "yellow": yellow_params or {}}
+        return cls(
+            world,
+            {"blue": blue, "yellow": yellow},
+            seed=seed,
+            record=record,
+            team_params=team_params,
+        )
 
     @property
     def finished(self) -> bool:
         return self.referee.finished
+
+    @property
+    def game(self) -> GameState:
+        """The referee's game state now (a restart being taken, or play); each team is told
+        it as ``team.game`` when it plans."""
+        return self.referee.game
 
     def _observe(self, s: WorldState) -> tuple[np.ndarray, np.ndarray]:
         """What the cameras report: every robot (N, 6) and the ball (4,), with noise."""
@@ -262,7 +296,7 @@ class Match:
         teams = [self.teams[t] for t in playing]
         targets = {} if over is None else over.targets
         plans = [
-            team.prepare(*split[t], balls[t], ref.sides[t], targets.get(t))
+            team.prepare(*split[t], balls[t], ref.sides[t], targets.get(t), game=ref.game)
             for t, team in zip(playing, teams, strict=True)
         ]
         wheels = {}
@@ -287,10 +321,13 @@ class Match:
         world.set_all_wheel_speeds(setpoints)
         world.step(1)
         after = world.state()
-        self.stats.update(before, after, ref.sides)
+        self.stats.update(
+            before, after, ref.sides, world.contacts, {t: self.teams[t].last for t in TEAMS}
+        )
         events = ref.update(after)
         if events:
             world.set_score(ref.score)
+            self.stats.called(events, ref.sides)
         if self.recorder is not None:
             self.recorder.capture(self, events)
         self.wall_seconds += time.perf_counter() - t0
@@ -331,4 +368,24 @@ class Match:
             sim_seconds=self.world.t,
             wall_seconds=self.wall_seconds,
             finished=self.referee.finished,
+            extra={"team_params": self.team_params} if self.team_params else {},
         )
+
+
+def _spec(planners: str | Sequence[str], params: dict | None) -> tuple[str | Sequence[str], dict]:
+    """A ``name:key=value`` spec split into the name and its parameters (under ``params``)."""
+    if isinstance(planners, str) and ":" in planners:
+        from mirosot_sim.batch.spec import PlannerSpec
+
+        spec = PlannerSpec.parse(planners)
+        return spec.name, {**spec.kwargs, **(params or {})}
+    return planners, dict(params or {})
+
+
+def _with_team_params(base: dict, planners: str | Sequence[str], extra: dict | None) -> dict:
+    """``base`` (parameters keyed by planner name) with ``extra`` over each of the team's
+    planners."""
+    if not extra:
+        return base
+    names = [n.strip() for n in planners.split(",")] if isinstance(planners, str) else planners
+    return {**base, **{n: {**base.get(n, {}), **extra} for n in names}}

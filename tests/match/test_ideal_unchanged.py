@@ -1,5 +1,6 @@
-"""Under the ideal preset the world and a match play exactly what the code before the
-presets played (digests of every frame's state made with that code, commit f27d6ae).
+"""Under the ideal preset the world and a match play exactly what the code without the
+presets plays (digests of every frame's state made with that code: the world's with commit
+f27d6ae, the match's with main's a6768d2, whose team play changed the matches).
 
 A change that is meant to alter play (team play, physics) changes these digests too:
 re-make them with ``python tests/match/test_ideal_unchanged.py`` on the code whose play
@@ -22,11 +23,11 @@ from mirosot_sim.state import TEAMS
 DIGESTS = {
     "compiled": (
         "2f5926071e3e7a475fa85992a63019f17e15b0ecd4e0f8ae8702e86e9160e25f",
-        "59139482240b85718326f513638d7ba4bdf858f369e4887d64ddd586a5118a4d",
+        "23301b9fd740685dc18643bd91a3bffd8a28f3c772de2a3493c1c79203d4be6a",
     ),
     "numpy": (
         "4710f2d1f258db1070529b3cb76ced24fcc09ef25f1ab794b8e0a6838d019712",
-        "eadfb33463d095a84d1b9bd7ef66b044b4c88cda507f130713cc8c72cc6d2c38",
+        "3307a97e212cefa7385c5e5c34e42d692ec29b6ca695d54f515ad93b7283d189",
     ),
 }
 
