@@ -16,6 +16,10 @@ mean rates over them.
 
     python scripts/bench_match.py [--league middle] [--blue bezier_like] [--yellow bezier]
                                   [--seconds 600] [--seed 1 | --seeds 1,2,3,4,5]
+                                  [--preset ideal|real]
+
+The baseline's physics runs under the same preset (``real``: the torque drive and the
+robots' spread).
 """
 
 from __future__ import annotations
@@ -25,6 +29,7 @@ import time
 
 import numpy as np
 
+from mirosot_sim.config import LeagueConfig, load_league, with_preset
 from mirosot_sim.match import Match, MatchResult
 from mirosot_sim.physics import World
 from planners import accel
@@ -72,14 +77,14 @@ def print_rates(r: dict[str, float], title: str) -> None:
         print(f"    {key:28s} {text}")
 
 
-def play(args: argparse.Namespace, seed: int) -> dict[str, float]:
-    match = Match.from_config(args.league, blue=args.blue, yellow=args.yellow, seed=seed)
+def play(args: argparse.Namespace, league: LeagueConfig, seed: int) -> dict[str, float]:
+    match = Match.from_config(league, blue=args.blue, yellow=args.yellow, seed=seed)
     t0 = time.perf_counter()
     result = match.run(seconds=args.seconds)
     wall = time.perf_counter() - t0
     frames = match.world.frame
 
-    world = World.from_config(args.league)
+    world = World(league)
     world.reset(seed=seed)
     world.set_all_wheel_speeds(np.tile([[30.0, 35.0]], (world.n_robots, 1)))
     t1 = time.perf_counter()
@@ -92,8 +97,9 @@ def play(args: argparse.Namespace, seed: int) -> dict[str, float]:
     replans = sum(s["replans"] for s in result.stats.values())
     plan_s = sum(s["planner_us_per_replan"] * s["replans"] for s in result.stats.values()) / 1e6
     print(
-        f"match: {result.league} {match.world.n_robots} robots, blue {args.blue} vs yellow "
-        f"{args.yellow}, seed {seed}, score {result.score['blue']}-{result.score['yellow']}"
+        f"match: {result.league} {match.world.n_robots} robots, preset {result.preset}, blue "
+        f"{args.blue} vs yellow {args.yellow}, seed {seed}, score "
+        f"{result.score['blue']}-{result.score['yellow']}"
     )
     print(
         f"  {result.sim_seconds:7.1f} s of play in {wall:6.2f} s wall: "
@@ -127,10 +133,14 @@ def main() -> None:
         default=None,
         help="comma list of seeds, one match each, then the mean rates (overrides --seed)",
     )
+    ap.add_argument("--preset", default=None, help="ideal or real (default: the league's)")
     args = ap.parse_args()
     seeds = [args.seed] if args.seeds is None else [int(s) for s in args.seeds.split(",")]
 
-    played = [play(args, seed) for seed in seeds]
+    league = load_league(args.league)
+    if args.preset is not None:
+        league = with_preset(league, args.preset)
+    played = [play(args, league, seed) for seed in seeds]
     if len(played) > 1:
         mean = {k: float(np.mean([r[k] for r in played])) for k in played[0]}
         print(f"mean over {len(played)} matches, seeds {','.join(map(str, seeds))}:")

@@ -45,11 +45,17 @@ def test_benchmarks_run(tmp_path):
     out = run(str(SCRIPTS / "bench_physics.py"), "--frames", "60", "--repeat", "1")
     assert "middle" in out and "x bare" in out
     out = run(
-        str(SCRIPTS / "bench_match.py"), "--league", "small", "--seconds", "1", "--seeds", "1,2"
-    )
+        str(SCRIPTS / "bench_match.py"), "--league", "small", "--seconds", "1",
+        "--seeds", "1,2", "--preset", "real",
+    )  # fmt: skip
     assert "x real time" in out and "bare physics" in out and "mean over 2 matches" in out
-    assert "per 10 min of play" in out and "opponent contacts" in out
+    assert "preset real" in out and "per 10 min of play" in out and "opponent contacts" in out
     assert "not-clear paths" in out and "separations" in out
+    out = run(
+        str(SCRIPTS / "bench_strike.py"), "--trials", "2", "--families", "open",
+        "--planners", "bezier", "--workers", "1", "--preset", "real",
+    )  # fmt: skip
+    assert "preset: real" in out and "ok@15°" in out
     out = run(
         str(SCRIPTS / "bench_render.py"), "--seconds", "1", "--frames", "20", "--widths", "200"
     )
