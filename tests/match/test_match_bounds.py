@@ -1,0 +1,110 @@
+"""Match-level behaviour over seeded full 5-a-side matches, bounded from measurements.
+
+Three full matches (2 x 5 min, middle league, bezier_like against bezier). The bounds are
+set from five other seeded matches measured with ``scripts/bench_match.py --seeds
+1,2,3,4,5`` (README, Benchmarks), with room for the spread between seeds; each is per
+10 minutes of play, so the tests read the same as the benchmark's table.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+
+from mirosot_sim.match import Match, MatchResult
+from mirosot_sim.team.roles import Role
+
+SEEDS = (0, 6, 7)
+TEAMS = ("blue", "yellow")
+
+
+@dataclass
+class Full:
+    result: MatchResult
+    inside: np.ndarray  # (F, N) bool: a field robot's centre in its own goal area
+    dt: float
+
+
+@pytest.fixture(scope="module")
+def full_matches() -> list[Full]:
+    out = []
+    for seed in SEEDS:
+        m = Match.from_config("middle", blue="bezier_like", yellow="bezier", seed=seed)
+        w, ref = m.world, m.referee
+        p = w.pitch
+        nb = w.team_sizes["blue"]
+        inside = []
+        while not ref.finished:
+            m.step()
+            xy = w.state().all_robots()[:, :2]
+            own = np.r_[np.full(nb, ref.sides["blue"]), np.full(len(xy) - nb, ref.sides["yellow"])]
+            keeper = np.zeros(len(xy), dtype=bool)
+            for k, t in enumerate(TEAMS):
+                roles = m.teams[t].last.roles
+                base = 0 if k == 0 else nb
+                for i, r in enumerate(roles):
+                    keeper[base + i] = r == Role.GOALKEEPER
+            deep = own * xy[:, 0] > p.half_length - p.goal_area_depth
+            wide = np.abs(xy[:, 1]) < p.goal_area_half_width
+            inside.append(deep & wide & (own * xy[:, 0] < p.half_length) & ~keeper)
+        out.append(Full(m.result(), np.array(inside), w.control_dt))
+    return out
+
+
+def per_10(full: list[Full], key: str) -> float:
+    total = sum(f.result.stats[t][key] for f in full for t in TEAMS)
+    return total * 600.0 / sum(f.result.sim_seconds for f in full)
+
+
+def test_the_matches_are_full_time(full_matches):
+    for f in full_matches:
+        assert f.result.sim_seconds == pytest.approx(600.0)
+
+
+def test_penalty_kicks_are_rare(full_matches):
+    # measured: 0.0 a match over seeds 1-5; a real team concedes one now and then
+    rate = per_10(full_matches, "penalties_conceded")
+    print("penalty kicks per 10 min:", rate)
+    assert rate <= 1.0
+
+
+def test_separations_are_few(full_matches):
+    # measured: 1.6 a match (the old team: 34 in one match)
+    rate = per_10(full_matches, "separations")
+    print("separations per 10 min:", rate)
+    assert rate <= 5.0
+
+
+def test_robot_contacts_are_at_most_half_the_old_teams(full_matches):
+    """The team before this work (a293fcf) played 684 contact episodes per 10 minutes
+    (own-team 374, opponent 310; seeds 1-5, counted as the statistic counts them): at most
+    half of that."""
+    own = per_10(full_matches, "own_contacts")
+    opp = per_10(full_matches, "opponent_contacts")
+    print("contacts per 10 min: own-team", own, "opponent", opp)
+    assert own + opp <= 684 / 2
+    assert own <= 374 / 2  # team mates above all keep off each other
+
+
+def test_field_robots_stay_out_of_their_own_goal_area(full_matches):
+    """Physically, not only their targets: over a whole match a field robot's centre spends
+    little time in its own goal area, and one that finds itself inside (pushed, or run in by
+    the ball's play) is out again within a second."""
+    for f in full_matches:
+        seconds = f.inside.sum() * f.dt
+        print("field robots in own goal area (robot-s):", seconds, "longest (s):",
+              max(longest_run(c) for c in f.inside.T) * f.dt)  # fmt: skip
+        assert seconds <= 5.0, seconds  # robot-seconds a match, all 8 field robots
+        for j in range(f.inside.shape[1]):
+            run = longest_run(f.inside[:, j]) * f.dt
+            assert run <= 1.0, (j, run)
+
+
+def longest_run(flags: np.ndarray) -> int:
+    best = cur = 0
+    for v in flags:
+        cur = cur + 1 if v else 0
+        best = max(best, cur)
+    return best
