@@ -171,6 +171,11 @@ class Tactics:
             if role == Role.GOALKEEPER:
                 pose, speed, aim = self._keeper(ball, side)
                 length = 0.0
+                # a ball lying at the goal line, beside or behind the keeper's line, cannot
+                # be got behind: it is pushed along the line, out towards the nearer corner
+                deep = side * bx > p.half_length - FIELD_MARGIN - self.strike.contact_distance
+                if aim is not None and deep:
+                    aim = (bx, by + math.copysign(1.0, by))
                 if aim is not None:  # clearing the ball: a strike, from within its area
                     strike, k, v = self._strike(rows[i], ball, aim)
                     if self._in_penalty_area(strike[0], strike[1], side):

@@ -207,3 +207,21 @@ def test_the_keeper_clears_the_ball_only_within_its_own_penalty_area(world, tact
         else:  # else it guards its line
             assert goals[0, 0] == pytest.approx(side * tactics.keeper_line)
     assert cleared > 50
+
+
+@pytest.mark.parametrize("side", [-1, 1])
+def test_a_ball_lying_at_the_goal_line_is_cleared_along_it_towards_the_corner(world, tactics, side):
+    """The keeper cannot get behind a ball at its goal line (its contact pose would lie in
+    the goal): it strikes it along the line, towards the nearer corner, from the mouth's
+    side, never across the mouth."""
+    p = world.pitch
+    roles = layout(5)
+    robots = np.zeros((5, 6))
+    robots[0, :2] = (side * tactics.keeper_line, 0.0)
+    for y in (-0.3, -0.24, -0.12, 0.12, 0.24, 0.3):
+        ball = np.array([side * (p.half_length - 0.03), y, 0.0, 0.0])
+        goals, arrive, run_in = tactics.targets(roles, robots, ball, side)
+        th = goals[0, 2]
+        assert arrive[0] > 0  # a strike
+        assert math.sin(th) * math.copysign(1.0, y) > 0.99  # along the line, outwards
+        assert abs(goals[0, 1]) < abs(y)  # from the mouth's side of the ball
