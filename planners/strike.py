@@ -43,11 +43,18 @@ class StrikeConfig:
     when the robot gets there; max_correction (rad) bounds the turn against a rolling
     ball's sideways motion. half_length and half_width (m; 0: no walls) bound where the
     ball's centre can go (the walls less its radius), and it bounces off them with
-    wall_restitution.
+    wall_restitution. A strike along a side or end wall keeps the robot's centre
+    wall_clearance from it (its half-diagonal: it can still turn there; the ball of
+    ``ball_radius`` at the wall lies nearer than the contact pose would put the robot),
+    meeting the ball up to max_offset off the face's centre.
+
+    run_in 0.20 m (0.15 before): on the open strike suite (200 scenes) the ball left within
+    15° of the aim 0.82 of the time for bezier_like instead of 0.77 (0.10 m: 0.68; 0.25 m:
+    0.81), for 0.05 s more to the touch: a longer straight squares the face up.
     """
 
     contact_distance: float = 0.0375 + 0.02135
-    run_in: float = 0.15
+    run_in: float = 0.20
     speed: float = 1.2
     restitution: float = 0.28
     ball_decel: float = 0.59
@@ -57,6 +64,9 @@ class StrikeConfig:
     half_length: float = 0.0
     half_width: float = 0.0
     wall_restitution: float = 0.7
+    ball_radius: float = 0.02135
+    wall_clearance: float = 0.053
+    max_offset: float = 0.03
 
     def __post_init__(self) -> None:
         for key, value in vars(self).items():
@@ -121,6 +131,38 @@ def face_normal(aim: float, vx: float, vy: float, speed: float, e: float, limit:
     return aim + psi
 
 
+# A strike runs along a wall when its face line is within this of the wall's normal
+# (cos 25°): only then can the face meet the ball off-centre on the wall's side.
+ALONG_WALL = 0.9
+
+
+def off_wall(cx: float, cy: float, phi: float, cfg: StrikeConfig) -> tuple[float, float]:
+    """A contact pose (cx, cy) heading phi moved along its face line, at most
+    ``max_offset``, so that the robot's centre keeps ``wall_clearance`` from a side or end
+    wall the strike runs along. The ball at a wall is nearer to it than half the robot: a
+    robot square behind it would stand in the wall, and one at the planners' field margin
+    cannot turn there (measured: 11 of 70 balls at an end wall stalled that way)."""
+    if cfg.half_length <= 0.0 or cfg.half_width <= 0.0 or cfg.wall_clearance <= 0.0:
+        return cx, cy
+    lx, ly = -math.sin(phi), math.cos(phi)  # along the face
+    shift = 0.0
+    walls = (
+        (1.0, 0.0, cfg.half_length),
+        (-1.0, 0.0, cfg.half_length),
+        (0.0, 1.0, cfg.half_width),
+        (0.0, -1.0, cfg.half_width),
+    )
+    for nx, ny, lim in walls:  # the wall n·p = lim + ball radius
+        d = nx * lx + ny * ly
+        if abs(d) < ALONG_WALL:
+            continue
+        over = nx * cx + ny * cy - (lim + cfg.ball_radius - cfg.wall_clearance)
+        if over > 0.0:
+            shift -= over / d
+    shift = max(-cfg.max_offset, min(cfg.max_offset, shift))
+    return cx + shift * lx, cy + shift * ly
+
+
 def strike_goal(start, ball, aim, cfg: StrikeConfig | None = None):
     """(goal (3,) [x, y, θ], run_in m, speed m/s) for a robot start [x, y, θ, v] to strike
     the ball [x, y, vx, vy] towards the point ``aim`` (x, y)."""
@@ -148,6 +190,7 @@ def strike_goal(start, ball, aim, cfg: StrikeConfig | None = None):
         dist = math.hypot(cx - x0, cy - y0) + cfg.run_in
         turn = abs(math.asin(max(-1.0, min(1.0, math.sin(math.atan2(cy - y0, cx - x0) - th)))))
         t = dist / max(cfg.approach_speed, 1e-6) + turn / max(cfg.turn_rate, 1e-6)
+    cx, cy = off_wall(cx, cy, phi, cfg)
     return np.array([cx, cy, phi]), cfg.run_in, cfg.speed
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 from mirosot_sim.config import GRAVITY, LeagueConfig
 from planners import StrikeConfig
 
@@ -23,6 +25,9 @@ def strike_config(league: LeagueConfig, **overrides: float) -> StrikeConfig:
         half_length=pitch.width_cm / 200.0 - radius,
         half_width=pitch.height_cm / 200.0 - radius,
         wall_restitution=ball.wall_restitution,
+        ball_radius=radius,
+        # a robot this far from a wall can turn beside it: its half-diagonal
+        wall_clearance=robot.size_cm / 200.0 * math.sqrt(2.0),
     )
     values.update(overrides)
     return StrikeConfig(**values)

@@ -45,6 +45,21 @@ def test_a_rolling_ball_is_met_where_it_will_be():
     assert goal[1] > 0.1  # ahead of where the ball is now
 
 
+def test_a_strike_along_a_wall_keeps_the_robot_where_it_can_turn():
+    """A ball against the end wall struck along it: the robot's centre keeps its
+    half-diagonal from the wall (it can turn there), and the ball still meets its face
+    within max_offset of the centre; in the open nothing moves."""
+    cfg = StrikeConfig(half_length=1.1 - 0.02135, half_width=0.9 - 0.02135)
+    ball = (1.1 - 0.02135 - 0.002, -0.5, 0.0, 0.0)
+    goal, _, _ = strike_goal((0.3, 0.0, 0.0, 0.0), ball, (ball[0], 0.5), cfg)
+    assert goal[2] == pytest.approx(math.pi / 2)
+    assert 1.1 - goal[0] >= cfg.wall_clearance - 1e-9
+    assert 0.0 < ball[0] - goal[0] <= cfg.max_offset + 1e-9  # met off-centre, on the face
+    assert goal[1] == pytest.approx(ball[1] - cfg.contact_distance)
+    free, _, _ = strike_goal((0.3, 0.0, 0.0, 0.0), (0.2, -0.5, 0.0, 0.0), (0.2, 0.5), cfg)
+    np.testing.assert_allclose(free[:2], (0.2, -0.5 - cfg.contact_distance), atol=1e-12)
+
+
 def test_bad_strike_settings_are_refused_by_name():
     with pytest.raises(ValueError, match="run_in"):
         StrikeConfig(run_in=-1.0)

@@ -103,11 +103,14 @@ def strikes():
 
 def test_on_the_strike_suite_the_bezier_planner_hits_where_it_aims(strikes):
     valid = [r for r in strikes["bezier_like"] if r.outcome != "void"]
-    hits30 = sum(r.success(30) for r in valid)
-    p, lo, hi = wilson(hits30, len(valid))
-    # bounds from the measured rates (scripts/bench_strike.py) with room for the sample
-    assert p >= 0.75, p
-    assert sum(r.contacts for r in valid) / len(valid) <= 0.15
+    p30 = wilson(sum(r.success(30) for r in valid), len(valid))[0]
+    p15 = wilson(sum(r.success(15) for r in valid), len(valid))[0]
+    # measured on these 120 scenes: 0.87 within 30°, 0.77 within 15°, 0.017 contacts per
+    # trial (200 a family in scripts/bench_strike.py: 0.89 / 0.88 and 0.82 / 0.77); the
+    # bounds leave about two standard errors of the sample
+    assert p30 >= 0.80, p30
+    assert p15 >= 0.70, p15
+    assert sum(r.contacts for r in valid) / len(valid) <= 0.06
     assert all(r.outcome in ("hit", "off_angle", "timeout", "stalled") for r in valid)
 
 
