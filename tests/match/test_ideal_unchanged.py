@@ -1,6 +1,8 @@
 """Under the ideal preset the world and a match play exactly what the code without the
 presets plays (digests of every frame's state made with that code: the world's with commit
-f27d6ae, the match's with main's 54a8ac4, whose team play changed the matches).
+f27d6ae, the match's with main's 54a8ac4, re-made after the strike's longer run-in
+(merge of branch strike onto 53b78c5) with the camera, estimator, radio and drive model made to
+raise: none of them runs under the ideal preset).
 
 A change that is meant to alter play (team play, physics) changes these digests too:
 re-make them with ``python tests/match/test_ideal_unchanged.py`` on the code whose play
@@ -23,11 +25,11 @@ from mirosot_sim.state import TEAMS
 DIGESTS = {
     "compiled": (
         "2f5926071e3e7a475fa85992a63019f17e15b0ecd4e0f8ae8702e86e9160e25f",
-        "fe5e205a5dbbf8b3b5149e12e844f824e96a04f1314d29efe98b605207f29507",
+        "b98396075d0b2ed290edb8c0e682bb4fab37815ff9b3d65a21c905352af7c80a",
     ),
     "numpy": (
         "4710f2d1f258db1070529b3cb76ced24fcc09ef25f1ab794b8e0a6838d019712",
-        "62ec3b993c0e01e896a4066af52c8345980b1fb2411fd52fb22b7e147af7fb40",
+        "4f98d85206469e55cd594d49ab2718d1f50af9283cd6a756d313aef608c8ff49",
     ),
 }
 

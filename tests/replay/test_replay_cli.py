@@ -7,6 +7,7 @@ import json
 import pytest
 
 from mirosot_sim.cli import main
+from mirosot_sim.render.window import Window
 from mirosot_sim.replay import load
 from mirosot_sim.replay.verify import verify
 
@@ -31,7 +32,10 @@ def test_match_refuses_a_replay_path_it_cannot_write_before_playing(tmp_path, ca
     assert "no such directory" in err and len(err.strip().splitlines()) == 1
 
 
-def test_match_watch_follows_the_match_in_step_with_the_window(tmp_path, capsys):
+def test_match_watch_follows_the_match_in_step_with_the_window(tmp_path, capsys, monkeypatch):
+    # the window's clock says each frame took 1/60 s, as on an idle machine (on a loaded
+    # one the match rightly plays more frames per window frame to keep to real time)
+    monkeypatch.setattr(Window, "tick", lambda self, fps=60.0: 1 / 60)
     path = tmp_path / "w.mrsreplay"
     argv = ["match", "--league", "small", "--watch", "--width", "320", "--max-frames", "12"]
     assert main([*argv, "--replay", str(path)]) == 0
