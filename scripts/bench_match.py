@@ -4,7 +4,10 @@ Plays a whole match (default: the middle league, 5 a side, 2 x 5 min) and prints
 wall time, the real-time factor and where the time went. The baseline, measured in the
 same run, is the bare physics: the same world stepped for the same number of frames with
 wheel commands held fixed (no planning, no referee), so the ratio says what the game
-logic costs on top of the physics.
+logic costs on top of the physics. The match's own clock (``Match.stage_seconds``) splits
+each frame into its stages, in µs per frame: observe (the snapshot and vision noise),
+prepare (roles, targets, requests), plan, drive (the controller), physics (set-points,
+the pymunk step, the new snapshot), stats and referee.
 
 Beside the timing it prints what was played, as rates per 10 minutes of play (a full
 match) from the match's statistics (README, "Statistics per team"): goals (and own
@@ -115,6 +118,8 @@ def play(args: argparse.Namespace, league: LeagueConfig, seed: int) -> dict[str,
         f"{replans} replans, µs per replan: blue {plan_us['blue']:.0f}, "
         f"yellow {plan_us['yellow']:.0f}"
     )
+    stages = "  ".join(f"{k} {1e6 * v / frames:.0f}" for k, v in match.stage_seconds.items())
+    print(f"  µs/frame by stage: {stages}")
     print(f"  referee calls: {len(result.events)}")
     r = rates(result)
     print_rates(r, "played")

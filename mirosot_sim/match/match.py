@@ -37,6 +37,9 @@ from planners.warmup import warm_up
 
 ProgressFn = Callable[[float, float], None]  # (sim seconds, wall seconds)
 
+# the stages of a control frame, in order, as Match.stage_seconds times them
+STAGES = ("observe", "prepare", "plan", "drive", "physics", "stats", "referee")
+
 
 class Match:
     """Two teams playing under the referee; ``step()`` is one control frame."""
@@ -72,6 +75,7 @@ class Match:
         self.preset = lg.preset.name
         self._build_senses()
         self.wall_seconds = 0.0
+        self.stage_seconds = dict.fromkeys(STAGES, 0.0)
         self.referee.start()
         warm_up()  # compiling is not play: keep it out of the clocks
         # whatever is set here is called at the end of every step (a replay recorder)
@@ -176,6 +180,7 @@ class Match:
             self._radio.reset()
         self._view, self._view_frame = None, -1
         self.wall_seconds = 0.0
+        self.stage_seconds = dict.fromkeys(STAGES, 0.0)
         self.referee.start()
         return self.world.state()
 
@@ -281,7 +286,8 @@ class Match:
         over = None
         if actions is not None:
             over = actions if isinstance(actions, Overrides) else self.commands(actions)
-        t0 = time.perf_counter()
+        clock = time.perf_counter
+        t0 = clock()
         before = world.state()
         nb = world.team_sizes["blue"]
         if self._camera is None:
@@ -296,16 +302,20 @@ class Match:
         playing = [t for t in TEAMS if over is None or not over.drives_all(t, world.team_sizes[t])]
         teams = [self.teams[t] for t in playing]
         targets = {} if over is None else over.targets
+        t1 = clock()
         plans = [
             team.prepare(*split[t], balls[t], ref.sides[t], targets.get(t), game=ref.game)
             for t, team in zip(playing, teams, strict=True)
         ]
         wheels = {}
+        t2 = t3 = clock()
         if plans:
             plan_teams(teams, plans)  # both teams' robots in as few planner calls as possible
+            t3 = clock()
             wheels = dict(
                 zip(playing, drive(self.controller, plans, world.control_dt), strict=True)
             )
+        t4 = clock()
         setpoints = np.zeros((world.n_robots, 2))
         for t, o in (("blue", 0), ("yellow", nb)):
             if t in wheels:
@@ -322,16 +332,23 @@ class Match:
         world.set_all_wheel_speeds(setpoints)
         world.step(1)
         after = world.state()
+        t5 = clock()
         self.stats.update(
             before, after, ref.sides, world.contacts, {t: self.teams[t].last for t in TEAMS}
         )
+        t6 = clock()
         events = ref.update(after)
         if events:
             world.set_score(ref.score)
             self.stats.called(events, ref.sides)
         if self.recorder is not None:
             self.recorder.capture(self, events)
-        self.wall_seconds += time.perf_counter() - t0
+        t7 = clock()
+        self.wall_seconds += t7 - t0
+        stage = self.stage_seconds  # a handful of clock reads: well under 1 µs a frame
+        marks = (t0, t1, t2, t3, t4, t5, t6, t7)
+        for k, name in enumerate(STAGES):
+            stage[name] += marks[k + 1] - marks[k]
         return events
 
     def run(self, seconds: float | None = None, progress: ProgressFn | None = None) -> MatchResult:

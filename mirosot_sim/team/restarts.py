@@ -24,15 +24,16 @@ def hold(
     team: str,
     side: int,
     roles: list[Role],
-    goals: np.ndarray,
-    arrive: np.ndarray,
-    run_in: np.ndarray,
+    goals: np.ndarray | list,
+    arrive: np.ndarray | list,
+    run_in: np.ndarray | list,
     pitch: Pitch,
     radius: float,
     free_ball_distance: float,
 ) -> np.ndarray:
     """Move the targets of the robots that must wait out of the places the restart
-    forbids them (in place on ``goals``, ``arrive``, ``run_in``); (n,) bool of those held.
+    forbids them (in place on ``goals``, ``arrive``, ``run_in``: arrays, or lists with a
+    (x, y, θ) row per robot); (n,) bool of those held.
 
     ``side``: the goal ``team`` defends; ``radius``: the robot's half-diagonal (m), the
     margin it keeps from a forbidden region; ``free_ball_distance``: Law 13's distance (m)

@@ -154,6 +154,12 @@ class Tactics:
         robots (n, ≥5) rows [x, y, θ, vx, vy, ...] and the ball [x, y, vx, vy] (arrays or
         plain sequences). A striker's (and a clearing keeper's) target is the contact
         pose of a strike (``planners.strike``), reached along a run-in."""
+        goals, arrive, run_in = self.target_rows(roles, robots, ball, side)
+        return np.array(goals).reshape(len(roles), 3), np.array(arrive), np.array(run_in)
+
+    def target_rows(self, roles: list[Role], robots, ball, side: int):
+        """:meth:`targets` as lists: (x, y, θ) per robot, arrival speeds, run-in lengths
+        (for a team that adjusts them before it makes arrays)."""
         p, m = self.pitch, self.margin
         attack = -side
         rows = robots.tolist() if hasattr(robots, "tolist") else robots
@@ -207,8 +213,7 @@ class Tactics:
             goals.append((x, y, th))
             arrive.append(speed)
             run_in.append(0.0)
-        n = len(roles)
-        return np.array(goals).reshape(n, 3), np.array(arrive), np.array(run_in)
+        return goals, arrive, run_in
 
     # defenders stand this far (m) outside the penalty area's line, ...
     DEFENCE_OUTSIDE = 0.02

@@ -125,6 +125,7 @@ class Team:
         self._back_to: dict[int, tuple[float, float, float]] = {}  # where each backs off to
         self._pitch = pitch
         self._other_rows: dict[int, np.ndarray] = {}
+        self._orders: dict[tuple, np.ndarray] = {}  # obstacle orders for contested balls
 
     # a robot blocked this long backs off for a moment, as a team's own software would,
     # rather than pushing until the referee has to separate it
@@ -132,19 +133,13 @@ class Team:
     BACK_FRAMES = 20
     BACK_DISTANCE = 0.15  # m
 
-    def _unjam(
-        self,
-        rows: list,
-        others: np.ndarray,
-        goals: np.ndarray,
-        arrive: np.ndarray,
-        run_in: np.ndarray,
-    ):
+    def _unjam(self, rows: list, goals: list, arrive: list, run_in: list):
         """Send robots that are blocked short of their targets backwards, away from whatever
-        blocks them (in place on ``goals``, ``arrive`` and ``run_in``)."""
+        blocks them (in place on the rows of ``goals``, ``arrive`` and ``run_in``)."""
         for i, (x, y, th, vx, vy, _) in enumerate(rows):
             if self._backing[i] == 0:
-                far = math.hypot(goals[i, 0] - x, goals[i, 1] - y) > 0.05
+                gx, gy = goals[i][0], goals[i][1]
+                far = math.hypot(gx - x, gy - y) > 0.05
                 slow = math.hypot(vx, vy) < 0.05
                 self._stalled[i] = self._stalled[i] + 1 if (far and slow) else 0
                 if self._stalled[i] < self.STALL_FRAMES:
@@ -153,7 +148,7 @@ class Team:
                 self._backing[i] = self.BACK_FRAMES
                 # straight back along the heading, whichever face points away from the goal
                 ux, uy = math.cos(th), math.sin(th)
-                if ux * (goals[i, 0] - x) + uy * (goals[i, 1] - y) > 0:
+                if ux * (gx - x) + uy * (gy - y) > 0:
                     ux, uy = -ux, -uy
                 bx, by = x + ux * self.BACK_DISTANCE, y + uy * self.BACK_DISTANCE
                 m = self.robot.radius + 0.01
@@ -169,17 +164,18 @@ class Team:
     # (hysteresis either side of square to it) and farther than this (m)
     AXIS_COS, AXIS_NEAR = 0.2, 0.05
 
-    def _axes(self, rows: list, goals: np.ndarray, arrive: np.ndarray, run_in: np.ndarray):
+    def _axes(self, rows: list, goals: list, arrive: list, run_in: list):
         """A target a robot stops at has a heading *axis*, not a direction: the robot may
         end on either face (the controller aligns either). Point it the way the robot
         arrives, so that its path does not curl round to come in the other way (in
-        place on ``goals``)."""
+        place on the rows of ``goals``)."""
         for i, (x, y, *_) in enumerate(rows):
             if arrive[i] > 0.0 or run_in[i] > 0.0:
                 self._flipped[i] = False  # a strike: the heading is the hitting angle
                 continue
-            th = float(goals[i, 2])
-            dx, dy = goals[i, 0] - x, goals[i, 1] - y
+            gx, gy, th = goals[i]
+            th = float(th)
+            dx, dy = gx - x, gy - y
             d = math.hypot(dx, dy)
             if d > self.AXIS_NEAR:
                 c = (math.cos(th) * dx + math.sin(th) * dy) / d
@@ -188,45 +184,59 @@ class Team:
                 elif c > self.AXIS_COS:
                     self._flipped[i] = False
             if self._flipped[i]:
-                goals[i, 2] = math.remainder(th + math.pi, 2.0 * math.pi)
+                goals[i] = (gx, gy, math.remainder(th + math.pi, 2.0 * math.pi))
 
     # an opponent this close (m, centres) to the ball contests it
     CONTEST = 0.10
 
-    def _contest(self, obstacles, others, ball, run_in, side: int) -> np.ndarray:
+    def _contest(self, obstacles, others: list, ball, striking: list, side: int) -> np.ndarray:
         """(n,) how many of each robot's last obstacles it may touch at its goal: the
-        ball, and for a robot striking it the opponents at the ball (moved just before
+        ball, and for a robot ``striking`` it the opponents at the ball (moved just before
         it), which it may push to play it; never a team mate, nor a robot in the other
-        team's goal area (its keeper: charging it is a foul). In place on ``obstacles``."""
+        team's goal area (its keeper: charging it is a foul). In place on ``obstacles``.
+
+        ``others``: the other robots' rows, ``ball`` (x, y, ...): plain floats (a handful
+        of robots: numpy's per-call cost would be most of the work)."""
         touch = np.ones(self.n, dtype=np.intp)
-        m = len(others)
-        if m == 0 or not (run_in > 0.0).any():
+        if not striking or not others:
             return touch
         p = self._pitch
-        keeper = (-side * others[:, 0] >= p.half_length - p.goal_area_depth) & (
-            np.abs(others[:, 1]) <= p.goal_area_half_width
+        bx, by = ball[0], ball[1]
+        line, half = p.half_length - p.goal_area_depth, p.goal_area_half_width
+        near = tuple(
+            j
+            for j, (x, y, *_) in enumerate(others)
+            if _within(x - bx, y - by, self.CONTEST) and not (-side * x >= line and abs(y) <= half)
         )
-        near = np.flatnonzero(
-            (np.hypot(others[:, 0] - ball[0], others[:, 1] - ball[1]) < self.CONTEST) & ~keeper
-        )
-        if near.size == 0:
+        if not near:
             return touch
-        k = obstacles.shape[1]
-        first = k - 1 - m  # the opponents' columns: after the n - 1 team mates
-        order = np.r_[
-            np.arange(first), first + np.setdiff1d(np.arange(m), near), first + near, k - 1
-        ]
-        for i in np.flatnonzero(run_in > 0.0):
+        order = self._contest_order(obstacles.shape[1], len(others), near)
+        for i in striking:
             obstacles[i] = obstacles[i, order]
-            touch[i] = 1 + near.size
+            touch[i] = 1 + len(near)
         return touch
 
-    def _others(self, total: int) -> np.ndarray:
-        """(n, total - 1) indices of every robot but robot i, for each own robot i."""
+    def _contest_order(self, k: int, m: int, near: tuple[int, ...]) -> np.ndarray:
+        """The obstacle columns reordered to put the opponents ``near`` the ball just
+        before the ball (the last of k columns; the m opponents' after the team mates),
+        cached: the same few sets recur frame after frame."""
+        key = (k, m, near)
+        order = self._orders.get(key)
+        if order is None:
+            first = k - 1 - m  # the opponents' columns: after the n - 1 team mates
+            rest = [first + j for j in range(m) if j not in near]
+            order = np.array([*range(first), *rest, *(first + j for j in near), k - 1])
+            self._orders[key] = order
+        return order
+
+    def _obstacle_rows(self, total: int) -> np.ndarray:
+        """(n, total - 1) rows into the (total,) points [own robots, other robots, ball]:
+        for each own robot i every robot but itself, then the ball."""
         rows = self._other_rows.get(total)
         if rows is None:
-            keep = ~np.eye(self.n, total, dtype=bool)
-            rows = np.broadcast_to(np.arange(total), (self.n, total))[keep].reshape(self.n, -1)
+            rows = np.array(
+                [[j for j in range(total - 1) if j != i] + [total - 1] for i in range(self.n)]
+            )
             self._other_rows[total] = rows
         return rows
 
@@ -259,19 +269,22 @@ class Team:
             )
             self.last = plan
             return plan
+        # plain floats and lists up to the requests: a team has a handful of robots
         rows = own.tolist()
         b = tuple(ball.tolist())
         cost = time_to_ball(rows, b, -side, self.robot.max_speed, self.turn_rate)
         hl = self.tactics.pitch.half_length
         depth = [hl - side * r[0] for r in rows]
         roles = self.roles.assign(cost, depth)
-        goals, arrive, run_in = self.tactics.targets(roles, rows, b, side)
+        goals, arrive, run_in = self.tactics.target_rows(roles, rows, b, side)
         hold(
             game, self.name, side, roles, goals, arrive, run_in,
             self._pitch, self.robot.radius, self.free_ball_distance,
         )  # fmt: skip
-        self._unjam(rows, others, goals, arrive, run_in)
+        self._unjam(rows, goals, arrive, run_in)
         self._axes(rows, goals, arrive, run_in)
+        goals = np.array(goals, dtype=np.float64).reshape(n, 3)
+        arrive, run_in = np.array(arrive, dtype=np.float64), np.array(run_in, dtype=np.float64)
         if targets is not None:  # an agent's orders: poses to reach, no strike run-in
             idx, poses = targets
             goals[idx], arrive[idx], run_in[idx] = poses[:, :3], poses[:, 3], 0.0
@@ -280,12 +293,10 @@ class Team:
             [(x, y, th, vx * math.cos(th) + vy * math.sin(th)) for x, y, th, vx, vy, _ in rows]
         ).reshape(n, 4)
         # every other robot and the ball (a strike's run-in may touch the ball it strikes)
-        everyone = np.concatenate([own[:, :2], others[:, :2]])
-        robots = len(everyone)
-        obstacles = np.empty((n, robots, 2))
-        obstacles[:, : robots - 1] = everyone[self._others(robots)]  # all robots but oneself
-        obstacles[:, robots - 1] = ball[:2]
-        touch = self._contest(obstacles, others, ball, run_in, side)
+        points = np.concatenate([own[:, :2], others[:, :2], ball[None, :2]])
+        obstacles = points[self._obstacle_rows(len(points))]
+        striking = [i for i, r in enumerate(run_in.tolist()) if r > 0.0]
+        touch = self._contest(obstacles, others.tolist() if striking else [], b, striking, side)
         # field robots keep out of their own goal area (a second robot in it is a penalty
         # kick); the keeper may go in
         keep = np.array([0 if r == Role.GOALKEEPER or n == 1 else side for r in roles], np.intp)
@@ -332,6 +343,15 @@ class Team:
         if self.n == 0:
             return np.zeros((0, 2))
         return drive(self.controller, [self.plan(own, others, ball, side)], dt)[0]
+
+
+def _within(dx: float, dy: float, r: float) -> bool:
+    """hypot(dx, dy) < r as numpy's hypot decides it: math.hypot may differ from it by an
+    ulp, so at the threshold numpy has the last word (the matches play as they did)."""
+    d = math.hypot(dx, dy)
+    if abs(d - r) > 1e-12:
+        return d < r
+    return bool(np.hypot(dx, dy) < r)
 
 
 def plan_teams(teams: Sequence[Team], plans: Sequence[TeamPlan]) -> None:
