@@ -6,7 +6,7 @@ Plain data and vectorised functions, shared by the physics, the referee and the 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -64,6 +64,15 @@ class Pitch:
     free_ball_x: float  # |x| of the free-ball spots
     free_ball_y: float  # |y| of the free-ball spots
     penalty_spot_x: float  # |x| of the penalty spots
+
+    def __hash__(self) -> int:
+        # caches key on the pitch many times a frame (the tactics' strike checks): hash
+        # the fields once, they never change
+        h = self.__dict__.get("_hash")
+        if h is None:
+            h = hash(tuple(getattr(self, f.name) for f in fields(self)))
+            object.__setattr__(self, "_hash", h)
+        return h
 
     @classmethod
     def from_config(cls, cfg: PitchConfig) -> Pitch:

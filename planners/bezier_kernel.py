@@ -778,12 +778,22 @@ def basis_stacks(lams: tuple[float, ...], m: int, N: int) -> np.ndarray:
 
 
 def _lam_rows(lams: np.ndarray) -> tuple[tuple[float, ...], np.ndarray]:
-    """The distinct λ values and each robot's index among them."""
-    first = float(lams[0]) if lams.shape[0] else 0.0
-    if lams.shape[0] < 2 or not (lams != first).any():
-        return (first,), _zeros(lams.shape[0])
-    values = tuple(dict.fromkeys(lams.tolist()))
-    return values, np.array([values.index(x) for x in lams.tolist()], dtype=np.int64)
+    """The distinct λ values and each robot's index among them (cached: a match plans the
+    same teams' λ every frame)."""
+    key = lams.tobytes()
+    hit = _LAM_ROWS.get(key)
+    if hit is None:
+        listed = lams.tolist()
+        values = tuple(dict.fromkeys(listed)) if listed else (0.0,)
+        rows = np.array([values.index(x) for x in listed], dtype=np.int64)
+        rows.setflags(write=False)
+        if len(_LAM_ROWS) >= 64:  # a bound for callers whose λ change every call
+            _LAM_ROWS.clear()
+        hit = _LAM_ROWS[key] = (values, rows)
+    return hit
+
+
+_LAM_ROWS: dict[bytes, tuple[tuple[float, ...], np.ndarray]] = {}
 
 
 @lru_cache(maxsize=16)

@@ -445,7 +445,7 @@ class BezierPlanner(Planner):
         """Requests of Bézier planners with equal joint keys in one call, a batch each."""
         first = parts[0][0]
         req = Request(*(np.concatenate([getattr(r, f) for _, r in parts]) for f in _REQ_FIELDS))
-        lams = np.concatenate([np.full(len(r), p.config.lam_value) for p, r in parts])
+        lams = _lams(tuple((p.config.lam_value, len(r)) for p, r in parts))
         batch = first._plan_lams(req, lams)
         out, row = [], 0
         for planner, r in parts:
@@ -456,7 +456,7 @@ class BezierPlanner(Planner):
         return out
 
     def _plan_arrays(self, req: Request) -> PathBatch:
-        return self._plan_lams(req, np.full(len(req), self.config.lam_value))
+        return self._plan_lams(req, _lams(((self.config.lam_value, len(req)),)))
 
     def _plan_lams(self, req: Request, lams: np.ndarray) -> PathBatch:
         if accel.enabled():
@@ -464,6 +464,14 @@ class BezierPlanner(Planner):
 
             return plan_compiled(self, req, lams)
         return _plan_reference(self.config, lams, req, self.name)
+
+
+@lru_cache(maxsize=64)
+def _lams(runs: tuple[tuple[float, int], ...]) -> np.ndarray:
+    """(B,) each robot's λ from runs of (λ, robots), read-only (the same every frame)."""
+    out = np.concatenate([np.full(k, lam) for lam, k in runs]) if runs else np.zeros(0)
+    out.setflags(write=False)
+    return out
 
 
 _REQ_FIELDS = ("starts", "goals", "obstacles", "run_in", "faces", "keep_out", "touch")

@@ -260,11 +260,27 @@ class WheelSpeedController:
         """
         st = stack_paths(paths)
         B = st.s.shape[0]
-        poses = _finite(np.asarray(poses, dtype=np.float64).reshape(B, 3))
-        v = _finite(_per_robot(v, B))
-        va = _finite(_per_robot(arrival_speed, B))
-        va = np.clip(va, 0.0, self.max_speed)
-        w = _finite(_per_robot(omega, B))
+        meas = np.empty((B, 6))
+        meas[:, :3] = np.asarray(poses, dtype=np.float64).reshape(B, 3)
+        meas[:, 3] = _per_robot(v, B)
+        meas[:, 4] = _per_robot(omega, B)
+        meas[:, 5] = _per_robot(arrival_speed, B)
+        return self._command(st, meas, dt)
+
+    def command_rows(self, paths, meas: np.ndarray, dt: float = 1 / 60) -> np.ndarray:
+        """:meth:`command_batch` with the measurements in one (B, 6) float64 array, a row
+        per robot [x, y, θ, v, ω, arrival speed], which it sanitises in place (one array
+        to check and hand to the kernel: at a match's sizes the cost is per array)."""
+        st = stack_paths(paths)
+        B = st.s.shape[0]
+        if meas.shape != (B, 6) or meas.dtype != np.float64:
+            raise ValueError(f"meas must be float64 of shape ({B}, 6), got {meas.shape}")
+        return self._command(st, meas, dt)
+
+    def _command(self, st, meas: np.ndarray, dt: float) -> np.ndarray:
+        B = st.s.shape[0]
+        meas = _finite(meas)
+        np.clip(meas[:, 5], 0.0, self.max_speed, out=meas[:, 5])
         if accel.enabled():
             from . import controller_kernel
 
@@ -273,7 +289,8 @@ class WheelSpeedController:
                 fp = self.__dict__["_kernel_params"] = controller_kernel.controller_params(
                     self.config
                 )
-            return controller_kernel.command_compiled(fp, st, poses, v, w, va, float(dt))
+            return controller_kernel.command_compiled(fp, st, meas, float(dt))
+        poses, v, w, va = meas[:, :3], meas[:, 3], meas[:, 4], meas[:, 5]
         out = np.empty((B, 2))
         for b in range(B):
             out[b] = command_one(

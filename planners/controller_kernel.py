@@ -8,6 +8,7 @@ step; this is the same arithmetic as loops, imported only when
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numba
 import numpy as np
@@ -129,9 +130,10 @@ def _command(fp, pts, s, kap, hd, n, goal, face, tight_s, blocked_s, run_in_s, p
 
 
 @_jit
-def command(fp, pts, s, kap, hd, count, goal, face, per, poses, v, w, va, dt, out):
+def command(fp, pts, s, kap, hd, count, goal, face, tight, blocked, run_in, meas, dt, out):
     """Write out (B, 2) [left, right] for paths pts (B, M, 2), s, kap, hd (B, M) valid up
-    to count[b], goal (B, 3), face (B,), per (3, B) tight_s, blocked_s, run_in_s."""
+    to count[b], goal (B, 3), face (B,), tight, blocked, run_in (B,) their tight_s,
+    blocked_s and run_in_s; meas (B, 6) each robot's [x, y, θ, v, ω, arrival speed]."""
     for b in range(pts.shape[0]):
         out[b, 0], out[b, 1] = _command(
             fp,
@@ -142,13 +144,13 @@ def command(fp, pts, s, kap, hd, count, goal, face, per, poses, v, w, va, dt, ou
             count[b],
             goal[b],
             face[b],
-            per[0, b],
-            per[1, b],
-            per[2, b],
-            poses[b],
-            v[b],
-            w[b],
-            va[b],
+            tight[b],
+            blocked[b],
+            run_in[b],
+            meas[b],
+            meas[b, 3],
+            meas[b, 4],
+            meas[b, 5],
             dt,
         )
 
@@ -179,14 +181,11 @@ def controller_params(cfg) -> np.ndarray:
     return fp
 
 
-def command_compiled(fp, st, poses, v, w, va, dt: float) -> np.ndarray:
-    """The kernel for stacked paths (``path.Stacked``) and sanitised measurements; fp from
-    :func:`controller_params`."""
+def command_compiled(fp, st, meas, dt: float) -> np.ndarray:
+    """The kernel for stacked paths (``path.Stacked``) and sanitised measurements meas
+    (B, 6) [x, y, θ, v, ω, arrival speed]; fp from :func:`controller_params`."""
     c = np.ascontiguousarray
     B, M = st.s.shape
-    count = np.full(B, M, dtype=np.int64)
-    per = np.empty((3, B))
-    per[0], per[1], per[2] = st.tight_s, st.blocked_s, st.run_in_s
     out = np.empty((B, 2))
     command(
         fp,
@@ -194,15 +193,22 @@ def command_compiled(fp, st, poses, v, w, va, dt: float) -> np.ndarray:
         c(st.s, dtype=np.float64),
         c(st.curvature, dtype=np.float64),
         c(st.heading, dtype=np.float64),
-        count,
+        _full_count(B, M),
         c(st.goal, dtype=np.float64),
         c(st.face, dtype=np.int64),
-        per,
-        c(poses),
-        c(v),
-        c(w),
-        c(va),
+        c(st.tight_s, dtype=np.float64),
+        c(st.blocked_s, dtype=np.float64),
+        c(st.run_in_s, dtype=np.float64),
+        c(meas),
         dt,
         out,
     )
+    return out
+
+
+@lru_cache(maxsize=16)
+def _full_count(B: int, M: int) -> np.ndarray:
+    """(B,) M: stacked rows are padded, every sample of each is valid (read-only)."""
+    out = np.full(B, M, dtype=np.int64)
+    out.setflags(write=False)
     return out

@@ -115,10 +115,11 @@ class PathBatch(Sequence):
         return self.points.shape[0]
 
     def rows(self, start: int, stop: int, **override) -> PathBatch:
-        """Robots start..stop-1 as a PathBatch (views, no copies); override e.g. ``planner``."""
-        part = PathBatch.__new__(PathBatch)  # every field set below; no per-field lookups
-        for key in _ROW_FIELDS:
-            value = self.__dict__[key]
+        """Robots start..stop-1 as a PathBatch (views, no copies); override e.g. ``planner``.
+        Each array is sliced when first read (a match reads a few of them of every batch)."""
+        part = _Rows.__new__(_Rows)
+        for key in _SHADOWED:  # names the class has too (Sequence.count): not lazy
+            value = getattr(self, key)
             part.__dict__[key] = None if value is None else value[start:stop]
         part.clearance, part.lam, part.planner = self.clearance, self.lam, self.planner
         part.__dict__.update(override)
@@ -156,6 +157,25 @@ class PathBatch(Sequence):
             lam=self.lam,
             planner=self.planner,
         )
+
+
+class _Rows(PathBatch):
+    """Rows of another batch (``PathBatch.rows``): its arrays' views are made on first use."""
+
+    def __getattr__(self, key: str):
+        # only called for what is not set yet: the row arrays, and nothing else
+        if key not in _ROW_SET or "parent" not in self.__dict__:
+            raise AttributeError(key)
+        batch, start, stop = self.parent
+        value = getattr(batch, key)
+        value = None if value is None else value[start:stop]
+        self.__dict__[key] = value
+        return value
+
+
+# the row arrays made on first use, and those the class's own attributes would shadow
+_SHADOWED = tuple(key for key in _ROW_FIELDS if hasattr(PathBatch, key))
+_ROW_SET = frozenset(_ROW_FIELDS) - set(_SHADOWED)
 
 
 def empty_batch(B: int, M: int, **fields) -> dict[str, np.ndarray]:

@@ -92,7 +92,7 @@ class StatsKeeper:
         self._area_hw = pitch.goal_area_half_width
         self._roles: dict[str, list] = {}  # each team's roles as last planned
         self._own_key: tuple[int, int] | None = None
-        self._own = np.zeros(len(self._owner))
+        self._own: list[float] = []
         self._keepers: dict[str, np.ndarray] = {  # no plan: the roles' layout
             t: np.array([r == Role.GOALKEEPER for r in layout(sizes[t])], dtype=bool) for t in TEAMS
         }
@@ -203,21 +203,25 @@ class StatsKeeper:
             st = self.teams[team]
             for batch, _ in plan.batches:
                 # a PathBatch holds stacked arrays; a list of Path objects one per robot
-                # (a list's own ``clear`` is its method: ask for the arrays by ``points``)
+                # (a list's own ``clear`` is its method: ask for the arrays by ``points``);
+                # plain lists: five robots cost less so than as arrays
                 stacked = hasattr(batch, "points")
-                clear = np.asarray(batch.clear if stacked else [p.clear for p in batch], bool)
-                st.paths += clear.size
-                st.paths_not_clear += int(clear.size - np.count_nonzero(clear))
+                clear = batch.clear.tolist() if stacked else [p.clear for p in batch]
+                st.paths += len(clear)
+                st.paths_not_clear += sum(1 for c in clear if not c)
 
     def _goal_area(self, xy: np.ndarray, sides: dict[str, int], plans) -> None:
         """Field robots' seconds in their own goal area (the goal behind it included), from
         the (N, ≥2) robot rows ``xy``."""
         own = self._sides_of(sides)
-        inside = np.flatnonzero(
-            (xy[:, 0] * own >= self._area_x) & (np.abs(xy[:, 1]) <= self._area_hw)
-        )
+        area_x, area_hw = self._area_x, self._area_hw
+        inside = [
+            k
+            for k, (x, y, *_), u in zip(range(len(own)), xy.tolist(), own, strict=True)
+            if x * u >= area_x and abs(y) <= area_hw
+        ]
         nb = self._sizes["blue"]
-        for k in inside.tolist():
+        for k in inside:
             team, i = ("blue", k) if k < nb else ("yellow", k - nb)
             plan = None if plans is None else plans.get(team)
             if plan is not None and len(plan.roles) == self._sizes[team]:
@@ -227,11 +231,11 @@ class StatsKeeper:
             if not keeper:
                 self.teams[team].own_goal_area_s += self._dt
 
-    def _sides_of(self, sides: dict[str, int]) -> np.ndarray:
+    def _sides_of(self, sides: dict[str, int]) -> list[float]:
         """(N,) the goal each robot defends, cached per ends."""
         key = (sides["blue"], sides["yellow"])
         if self._own_key != key:
-            self._own = np.where(self._owner == 0, key[0], key[1]).astype(float)
+            self._own = [float(key[0] if o == 0 else key[1]) for o in self._owner_of]
             self._own_key = key
         return self._own
 

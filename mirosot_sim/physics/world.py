@@ -410,7 +410,8 @@ class World:
                 f"wheel speeds must have shape ({self.n_robots}, 2), got {speeds.shape}"
             )
         nb = self.team_sizes["blue"]
-        if not np.isfinite(speeds).all():  # validate both teams before applying either
+        # validate both teams before applying either (a finite sum: all finite, cheaply)
+        if not math.isfinite(float(speeds.sum())) and not np.isfinite(speeds).all():
             bad = int(np.flatnonzero(~np.isfinite(speeds).all(axis=1))[0])
             team, idx = ("blue", bad) if bad < nb else ("yellow", bad - nb)
             raise ValueError(

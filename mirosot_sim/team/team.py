@@ -390,18 +390,26 @@ def drive(controller: WheelSpeedController, plans: Sequence[TeamPlan], dt: float
     parts, sizes = [], []
     for plan in plans:
         sizes.append(len(plan.roles))
-        for batch, idx in plan.batches:
-            rows = slice(None) if idx is None else idx
-            parts.append((batch, plan.starts[rows], plan.arrive[rows], plan.omega[rows]))
+        parts.extend((batch, idx, plan) for batch, idx in plan.batches)
     if not parts:
         return [np.zeros((n, 2)) for n in sizes]
+    # every robot's [x, y, θ, v, ω, arrival speed] in one array, in the batches' order
+    meas = np.empty((sum(len(p[0]) for p in parts), 6))
+    row = 0
+    for batch, idx, plan in parts:
+        rows, k = slice(None) if idx is None else idx, len(batch)
+        meas[row : row + k, :4] = plan.starts[rows]
+        meas[row : row + k, 4] = plan.omega[rows]
+        meas[row : row + k, 5] = plan.arrive[rows]
+        row += k
     paths = [p[0] for p in parts]  # the controller stacks them (one joint call: as is)
-    starts = np.concatenate([p[1] for p in parts])
-    arrive = np.concatenate([p[2] for p in parts])
-    omega = np.concatenate([p[3] for p in parts])
-    wheels = controller.command_batch(paths, starts[:, :3], starts[:, 3], arrive, dt, omega)
+    wheels = controller.command_rows(paths, meas, dt)
     out, row = [], 0
     for plan, n in zip(plans, sizes, strict=True):
+        if len(plan.batches) == 1 and plan.batches[0][1] is None:  # the whole team at once
+            out.append(wheels[row : row + n])
+            row += n
+            continue
         mine = np.zeros((n, 2))
         for batch, idx in plan.batches:
             k = len(batch)
