@@ -7,6 +7,14 @@ import math
 import numpy as np
 
 
+def _all_finite(arr: np.ndarray) -> bool:
+    """Whether every value of a float64 array is finite; a single robot's few numbers in
+    plain floats (there numpy's per-call cost is most of a replan's checks)."""
+    if arr.size <= 64:
+        return all(map(math.isfinite, arr.ravel().tolist()))
+    return bool(np.isfinite(arr).all())
+
+
 def _row(value, name: str, size: int) -> np.ndarray:
     """``value`` as a (1, size) float64 copy of its own (the caller may change theirs)."""
     try:
@@ -15,7 +23,7 @@ def _row(value, name: str, size: int) -> np.ndarray:
         raise ValueError(f"{name} must be {size} numbers, got {value!r}") from exc
     if arr.shape[1] != size:
         raise ValueError(f"{name} must have {size} values, got {value!r}")
-    if not np.isfinite(arr).all():
+    if not _all_finite(arr):
         raise ValueError(f"{name} must be finite, got {value!r}")
     return arr
 
@@ -43,7 +51,7 @@ def obstacles(obs, batch: int | None = None) -> np.ndarray:
             arr = np.broadcast_to(arr, (batch, *arr.shape))
         if arr.ndim != 3 or arr.shape[0] != batch or arr.shape[2] != 2:
             raise ValueError(f"obstacles must have shape (B={batch}, k, 2), got {arr.shape}")
-    if not np.isfinite(arr).all():
+    if not _all_finite(arr):
         raise ValueError(f"obstacles must be finite, got {arr[~np.isfinite(arr)][:3]!r}")
     return arr
 
@@ -70,7 +78,7 @@ def batch_arrays(starts, goals) -> tuple[np.ndarray, np.ndarray]:
         raise ValueError(f"starts must have shape (B, 4) = (x, y, theta, v), got {s.shape}")
     if g.shape != (s.shape[0], 3):
         raise ValueError(f"goals must have shape (B={s.shape[0]}, 3), got {g.shape}")
-    if not (np.isfinite(s).all() and np.isfinite(g).all()):
+    if not (_all_finite(s) and _all_finite(g)):
         raise ValueError("starts and goals must be finite (found NaN or inf)")
     return s, g
 

@@ -444,7 +444,16 @@ class BezierPlanner(Planner):
     def _plan_joint(cls, parts: list[tuple[Planner, Request]]) -> list[PathBatch]:
         """Requests of Bézier planners with equal joint keys in one call, a batch each."""
         first = parts[0][0]
-        req = Request(*(np.concatenate([getattr(r, f) for _, r in parts]) for f in _REQ_FIELDS))
+        reqs, cat = [r for _, r in parts], np.concatenate
+        req = Request(
+            cat([r.starts for r in reqs]),
+            cat([r.goals for r in reqs]),
+            cat([r.obstacles for r in reqs]),
+            cat([r.run_in for r in reqs]),
+            cat([r.faces for r in reqs]),
+            cat([r.keep_out for r in reqs]),
+            cat([r.touch for r in reqs]),
+        )
         lams = _lams(tuple((p.config.lam_value, len(r)) for p, r in parts))
         batch = first._plan_lams(req, lams)
         out, row = [], 0
@@ -472,9 +481,6 @@ def _lams(runs: tuple[tuple[float, int], ...]) -> np.ndarray:
     out = np.concatenate([np.full(k, lam) for lam, k in runs]) if runs else np.zeros(0)
     out.setflags(write=False)
     return out
-
-
-_REQ_FIELDS = ("starts", "goals", "obstacles", "run_in", "faces", "keep_out", "touch")
 
 
 class BezierLikePlanner(BezierPlanner):

@@ -207,7 +207,9 @@ def _per_robot(x, B: int) -> np.ndarray:
 
 def _finite(x: np.ndarray) -> np.ndarray:
     """x with NaN and infinities replaced by 0 (a fast path when all is finite)."""
-    return x if math.isfinite(float(x.sum())) else np.nan_to_num(x, nan=0.0, posinf=0.0, neginf=0.0)
+    # |x| summed: +inf and -inf together make no invalid-value warning
+    finite = math.isfinite(float(np.abs(x).sum()))
+    return x if finite else np.nan_to_num(x, nan=0.0, posinf=0.0, neginf=0.0)
 
 
 class WheelSpeedController:

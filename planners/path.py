@@ -137,7 +137,8 @@ class PathBatch(Sequence):
             i += len(self)
         if not 0 <= i < len(self):
             raise IndexError(i)
-        n = self.points.shape[1] if self.count is None else int(self.count[i])
+        # .item(i): the Python scalar at once, cheaper than indexing then converting
+        n = self.points.shape[1] if self.count is None else int(self.count.item(i))
         cp = self.control_points
         return Path(
             points=self.points[i, :n],
@@ -145,15 +146,15 @@ class PathBatch(Sequence):
             curvature=self.curvature[i, :n],
             heading=self.heading[i, :n],
             goal=self.goal[i],
-            clear=bool(self.clear[i]),
-            repaired=bool(self.repaired[i]),
-            min_clearance=float(self.min_clearance[i]),
-            tight_s=float(self.tight_s[i]),
-            blocked_s=float(self.blocked_s[i]),
-            face=int(self.face[i]),
-            run_in_s=float(self.run_in_s[i]),
+            clear=bool(self.clear.item(i)),
+            repaired=bool(self.repaired.item(i)),
+            min_clearance=float(self.min_clearance.item(i)),
+            tight_s=float(self.tight_s.item(i)),
+            blocked_s=float(self.blocked_s.item(i)),
+            face=int(self.face.item(i)),
+            run_in_s=float(self.run_in_s.item(i)),
             clearance=self.clearance,
-            control_points=None if cp is None else cp[i, : self.order[i] + 1],
+            control_points=None if cp is None else cp[i, : int(self.order.item(i)) + 1],
             lam=self.lam,
             planner=self.planner,
         )
