@@ -44,8 +44,14 @@ class WorldState:
         return self.robots[team].shape[0]
 
     def all_robots(self) -> np.ndarray:
-        """(n_blue + n_yellow, 6), blue first."""
-        return np.concatenate([self.robots[t] for t in TEAMS])
+        """(n_blue + n_yellow, 6), blue first (read-only: made once per snapshot, which
+        the observers, the statistics and the referee all read every frame)."""
+        out = self.__dict__.get("_all")
+        if out is None:
+            out = np.concatenate([self.robots[t] for t in TEAMS])
+            out.flags.writeable = False
+            object.__setattr__(self, "_all", out)
+        return out
 
 
 def robot_corners(robots: np.ndarray, size: float) -> np.ndarray:

@@ -551,12 +551,13 @@ class World:
         ball = snap[0, self._ball_cols]
         rob = snap[1 : 1 + self.n_robots][:, self._robot_cols]
         rob[:, 2] = wrap_angle(rob[:, 2])
+        reading, cmd = self._reading.copy(), self._cmd.copy()  # each team's rows: views
         robots, wheels, cmds = {}, {}, {}
         for team in TEAMS:
             o, k = self._offset[team], self.team_sizes[team]
             robots[team] = rob[o : o + k]
-            wheels[team] = self._reading[o : o + k].copy()
-            cmds[team] = self._cmd[o : o + k].copy()
+            wheels[team] = reading[o : o + k]
+            cmds[team] = cmd[o : o + k]
         self._state = WorldState(
             t=self.t,
             frame=self.frame,
@@ -566,6 +567,9 @@ class World:
             commands=cmds,
             score=dict(self.score),
         )
+        if self._offset["blue"] == 0:  # the teams are rows of one array, blue first
+            rob.flags.writeable = False
+            object.__setattr__(self._state, "_all", rob)
         return self._state
 
     def copy(self) -> World:

@@ -202,7 +202,7 @@ class Referee:
             return self._end_of_half(t, bx, by)
         n = self._n
         if n:
-            rob = np.concatenate((s.robots["blue"], s.robots["yellow"]))
+            rob = s.all_robots()
             xy = rob[:, :2]
             # Law 8 and the attackers' goal kick: robots counted in areas
             out = self._areas(xy, t, by)

@@ -84,10 +84,9 @@ class RoleKeeper:
         others = [i for i in range(1, n) if i != cur]
         n_def = (n - 1) // 2  # layout(): defenders and supporters alternate after the striker
         # keep current defenders unless someone else is clearly deeper
-        old = self.roles
+        old, defender, margin = self.roles, Role.DEFENDER, self.swap_margin_m
         order = sorted(
-            others,
-            key=lambda i: float(depth[i]) - (self.swap_margin_m if old[i] == Role.DEFENDER else 0),
+            others, key=lambda i: float(depth[i]) - (margin if old[i] == defender else 0)
         )
         roles = [Role.GOALKEEPER] + [Role.SUPPORTER] * (n - 1)
         roles[cur] = Role.STRIKER

@@ -165,16 +165,16 @@ class Tactics:
         rows = robots.tolist() if hasattr(robots, "tolist") else robots
         ball = tuple(float(v) for v in ball[:4])
         bx, by = ball[0], ball[1]
+        # the members once: an enum's member lookup costs more than comparing with it
+        keeper, striker, defender = Role.GOALKEEPER, Role.STRIKER, Role.DEFENDER
         # defenders take their places along the line in the order they stand (by y, the
         # highest first), so that they never cross each other to get there
-        backs = sorted(
-            (i for i, r in enumerate(roles) if r == Role.DEFENDER), key=lambda i: -rows[i][1]
-        )
+        backs = sorted((i for i, r in enumerate(roles) if r == defender), key=lambda i: -rows[i][1])
         n_def = len(backs)
         front = p.half_length - p.goal_area_depth - m
         goals, arrive, run_in = [], [], []
         for i, role in enumerate(roles):
-            if role == Role.GOALKEEPER:
+            if role == keeper:
                 pose, speed, aim = self._keeper(ball, side)
                 length = 0.0
                 if aim is not None:  # clearing the ball: a strike, from within its area
@@ -186,7 +186,7 @@ class Tactics:
                 run_in.append(length)
                 continue
             speed = 0.0
-            if role == Role.STRIKER:
+            if role == striker:
                 aim = strike_aim(bx, by, attack, p, self.strike)
                 pose, length, speed = self._strike(rows[i], ball, aim)
                 x, y, th = pose
@@ -196,7 +196,7 @@ class Tactics:
                     run_in.append(length)
                     continue
                 speed = 0.0  # the strike would take it into its own goal area: wait outside
-            elif role == Role.DEFENDER:
+            elif role == defender:
                 x, y = self.defence_spot(bx, by, side, n_def, backs.index(i))
                 th = math.pi / 2  # along the line: it follows the ball sideways
             else:  # supporter: behind the ball towards its own goal, on the other wing

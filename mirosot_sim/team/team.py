@@ -299,7 +299,8 @@ class Team:
         touch = self._contest(obstacles, others.tolist() if striking else [], b, striking, side)
         # field robots keep out of their own goal area (a second robot in it is a penalty
         # kick); the keeper may go in
-        keep = np.array([0 if r == Role.GOALKEEPER or n == 1 else side for r in roles], np.intp)
+        keeper = Role.GOALKEEPER  # looked up once (an enum member lookup is not free)
+        keep = np.array([0 if r == keeper or n == 1 else side for r in roles], np.intp)
         faces = self._faces
         requests = []
         for planner, idx in self._groups.values():
