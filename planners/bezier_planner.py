@@ -444,8 +444,17 @@ class BezierPlanner(Planner):
     def _plan_joint(cls, parts: list[tuple[Planner, Request]]) -> list[PathBatch]:
         """Requests of Bézier planners with equal joint keys in one call, a batch each."""
         first = parts[0][0]
-        req = Request(*(np.concatenate([getattr(r, f) for _, r in parts]) for f in _REQ_FIELDS))
-        lams = np.concatenate([np.full(len(r), p.config.lam_value) for p, r in parts])
+        reqs, cat = [r for _, r in parts], np.concatenate
+        req = Request(
+            cat([r.starts for r in reqs]),
+            cat([r.goals for r in reqs]),
+            cat([r.obstacles for r in reqs]),
+            cat([r.run_in for r in reqs]),
+            cat([r.faces for r in reqs]),
+            cat([r.keep_out for r in reqs]),
+            cat([r.touch for r in reqs]),
+        )
+        lams = _lams(tuple((p.config.lam_value, len(r)) for p, r in parts))
         batch = first._plan_lams(req, lams)
         out, row = [], 0
         for planner, r in parts:
@@ -456,7 +465,7 @@ class BezierPlanner(Planner):
         return out
 
     def _plan_arrays(self, req: Request) -> PathBatch:
-        return self._plan_lams(req, np.full(len(req), self.config.lam_value))
+        return self._plan_lams(req, _lams(((self.config.lam_value, len(req)),)))
 
     def _plan_lams(self, req: Request, lams: np.ndarray) -> PathBatch:
         if accel.enabled():
@@ -466,7 +475,12 @@ class BezierPlanner(Planner):
         return _plan_reference(self.config, lams, req, self.name)
 
 
-_REQ_FIELDS = ("starts", "goals", "obstacles", "run_in", "faces", "keep_out", "touch")
+@lru_cache(maxsize=64)
+def _lams(runs: tuple[tuple[float, int], ...]) -> np.ndarray:
+    """(B,) each robot's λ from runs of (λ, robots), read-only (the same every frame)."""
+    out = np.concatenate([np.full(k, lam) for lam, k in runs]) if runs else np.zeros(0)
+    out.setflags(write=False)
+    return out
 
 
 class BezierLikePlanner(BezierPlanner):

@@ -115,10 +115,11 @@ class PathBatch(Sequence):
         return self.points.shape[0]
 
     def rows(self, start: int, stop: int, **override) -> PathBatch:
-        """Robots start..stop-1 as a PathBatch (views, no copies); override e.g. ``planner``."""
-        part = PathBatch.__new__(PathBatch)  # every field set below; no per-field lookups
-        for key in _ROW_FIELDS:
-            value = self.__dict__[key]
+        """Robots start..stop-1 as a PathBatch (views, no copies); override e.g. ``planner``.
+        Each array is sliced when first read (a match reads a few of them of every batch)."""
+        part = _Rows.__new__(_Rows)
+        for key in _SHADOWED:  # names the class has too (Sequence.count): not lazy
+            value = getattr(self, key)
             part.__dict__[key] = None if value is None else value[start:stop]
         part.clearance, part.lam, part.planner = self.clearance, self.lam, self.planner
         part.__dict__.update(override)
@@ -136,7 +137,8 @@ class PathBatch(Sequence):
             i += len(self)
         if not 0 <= i < len(self):
             raise IndexError(i)
-        n = self.points.shape[1] if self.count is None else int(self.count[i])
+        # .item(i): the Python scalar at once, cheaper than indexing then converting
+        n = self.points.shape[1] if self.count is None else int(self.count.item(i))
         cp = self.control_points
         return Path(
             points=self.points[i, :n],
@@ -144,18 +146,37 @@ class PathBatch(Sequence):
             curvature=self.curvature[i, :n],
             heading=self.heading[i, :n],
             goal=self.goal[i],
-            clear=bool(self.clear[i]),
-            repaired=bool(self.repaired[i]),
-            min_clearance=float(self.min_clearance[i]),
-            tight_s=float(self.tight_s[i]),
-            blocked_s=float(self.blocked_s[i]),
-            face=int(self.face[i]),
-            run_in_s=float(self.run_in_s[i]),
+            clear=bool(self.clear.item(i)),
+            repaired=bool(self.repaired.item(i)),
+            min_clearance=float(self.min_clearance.item(i)),
+            tight_s=float(self.tight_s.item(i)),
+            blocked_s=float(self.blocked_s.item(i)),
+            face=int(self.face.item(i)),
+            run_in_s=float(self.run_in_s.item(i)),
             clearance=self.clearance,
-            control_points=None if cp is None else cp[i, : self.order[i] + 1],
+            control_points=None if cp is None else cp[i, : int(self.order.item(i)) + 1],
             lam=self.lam,
             planner=self.planner,
         )
+
+
+class _Rows(PathBatch):
+    """Rows of another batch (``PathBatch.rows``): its arrays' views are made on first use."""
+
+    def __getattr__(self, key: str):
+        # only called for what is not set yet: the row arrays, and nothing else
+        if key not in _ROW_SET or "parent" not in self.__dict__:
+            raise AttributeError(key)
+        batch, start, stop = self.parent
+        value = getattr(batch, key)
+        value = None if value is None else value[start:stop]
+        self.__dict__[key] = value
+        return value
+
+
+# the row arrays made on first use, and those the class's own attributes would shadow
+_SHADOWED = tuple(key for key in _ROW_FIELDS if hasattr(PathBatch, key))
+_ROW_SET = frozenset(_ROW_FIELDS) - set(_SHADOWED)
 
 
 def empty_batch(B: int, M: int, **fields) -> dict[str, np.ndarray]:

@@ -154,21 +154,27 @@ class Tactics:
         robots (n, ≥5) rows [x, y, θ, vx, vy, ...] and the ball [x, y, vx, vy] (arrays or
         plain sequences). A striker's (and a clearing keeper's) target is the contact
         pose of a strike (``planners.strike``), reached along a run-in."""
+        goals, arrive, run_in = self.target_rows(roles, robots, ball, side)
+        return np.array(goals).reshape(len(roles), 3), np.array(arrive), np.array(run_in)
+
+    def target_rows(self, roles: list[Role], robots, ball, side: int):
+        """:meth:`targets` as lists: (x, y, θ) per robot, arrival speeds, run-in lengths
+        (for a team that adjusts them before it makes arrays)."""
         p, m = self.pitch, self.margin
         attack = -side
         rows = robots.tolist() if hasattr(robots, "tolist") else robots
         ball = tuple(float(v) for v in ball[:4])
         bx, by = ball[0], ball[1]
+        # the members once: an enum's member lookup costs more than comparing with it
+        keeper, striker, defender = Role.GOALKEEPER, Role.STRIKER, Role.DEFENDER
         # defenders take their places along the line in the order they stand (by y, the
         # highest first), so that they never cross each other to get there
-        backs = sorted(
-            (i for i, r in enumerate(roles) if r == Role.DEFENDER), key=lambda i: -rows[i][1]
-        )
+        backs = sorted((i for i, r in enumerate(roles) if r == defender), key=lambda i: -rows[i][1])
         n_def = len(backs)
         front = p.half_length - p.goal_area_depth - m
         goals, arrive, run_in = [], [], []
         for i, role in enumerate(roles):
-            if role == Role.GOALKEEPER:
+            if role == keeper:
                 pose, speed, aim = self._keeper(ball, side)
                 length = 0.0
                 # a ball lying at the goal line, beside or behind the keeper's line, cannot
@@ -185,7 +191,7 @@ class Tactics:
                 run_in.append(length)
                 continue
             speed = 0.0
-            if role == Role.STRIKER:
+            if role == striker:
                 aim = strike_aim(bx, by, attack, p, self.strike)
                 pose, length, speed = self._strike(rows[i], ball, aim)
                 x, y, th = pose
@@ -195,7 +201,7 @@ class Tactics:
                     run_in.append(length)
                     continue
                 speed = 0.0  # the strike would take it into its own goal area: wait outside
-            elif role == Role.DEFENDER:
+            elif role == defender:
                 x, y = self.defence_spot(bx, by, side, n_def, backs.index(i))
                 th = math.pi / 2  # along the line: it follows the ball sideways
             else:  # supporter: behind the ball towards its own goal, on the other wing
@@ -212,8 +218,7 @@ class Tactics:
             goals.append((x, y, th))
             arrive.append(speed)
             run_in.append(0.0)
-        n = len(roles)
-        return np.array(goals).reshape(n, 3), np.array(arrive), np.array(run_in)
+        return goals, arrive, run_in
 
     # defenders stand this far (m) outside the penalty area's line, ...
     DEFENCE_OUTSIDE = 0.02
