@@ -46,7 +46,16 @@ class StrikeConfig:
     wall_restitution. A strike along a side or end wall keeps the robot's centre
     wall_clearance from it (its half-diagonal: it can still turn there; the ball of
     ``ball_radius`` at the wall lies nearer than the contact pose would put the robot),
-    meeting the ball up to max_offset off the face's centre.
+    meeting the ball up to max_offset off the face's centre. corner (m; 0: none) is the
+    legs of the triangles filling the pitch's corners: a ball within corner_reach of a
+    corner triangle's face is struck at corner_speed.
+
+    corner_speed 0.45 m/s (1.2 before): a ball pressed into a corner face cannot be met
+    square along the face (the robot would stand in the walls), so the robot presses it
+    into the face and it squeezes out along it; over 205 corner balls (600 wall scenes) it
+    left within 15° of the aim 0.59 of the time for bezier_like instead of 0.46, 0.60
+    instead of 0.40 for bezier (0.35-0.6 m/s alike; along a side or end wall and in the
+    open the strike speed changes nothing measurable).
 
     run_in 0.20 m (0.15 before): on the open strike suite (200 scenes) the ball left within
     15° of the aim 0.82 of the time for bezier_like instead of 0.77 (0.10 m: 0.68; 0.25 m:
@@ -67,6 +76,9 @@ class StrikeConfig:
     ball_radius: float = 0.02135
     wall_clearance: float = 0.053
     max_offset: float = 0.03
+    corner: float = 0.0
+    corner_reach: float = 0.01
+    corner_speed: float = 0.45
 
     def __post_init__(self) -> None:
         for key, value in vars(self).items():
@@ -163,6 +175,19 @@ def off_wall(cx: float, cy: float, phi: float, cfg: StrikeConfig) -> tuple[float
     return cx + shift * lx, cy + shift * ly
 
 
+def at_corner(x: float, y: float, cfg: StrikeConfig) -> bool:
+    """Whether a ball centred at (x, y) lies within ``corner_reach`` of a corner
+    triangle's face (beside its ``ball_radius``), between the face's ends."""
+    if cfg.corner <= 0.0 or cfg.half_length <= 0.0 or cfg.half_width <= 0.0:
+        return False
+    xw, yw = cfg.half_length + cfg.ball_radius, cfg.half_width + cfg.ball_radius  # walls
+    ax, ay = abs(x), abs(y)
+    if ax < xw - cfg.corner or ay < yw - cfg.corner:
+        return False  # beside a wall, not the corner face
+    gap = (xw + yw - cfg.corner - ax - ay) / math.sqrt(2.0)  # centre to the face line
+    return gap <= cfg.ball_radius + cfg.corner_reach
+
+
 def strike_goal(start, ball, aim, cfg: StrikeConfig | None = None):
     """(goal (3,) [x, y, θ], run_in m, speed m/s) for a robot start [x, y, θ, v] to strike
     the ball [x, y, vx, vy] towards the point ``aim`` (x, y)."""
@@ -191,7 +216,8 @@ def strike_goal(start, ball, aim, cfg: StrikeConfig | None = None):
         turn = abs(math.asin(max(-1.0, min(1.0, math.sin(math.atan2(cy - y0, cx - x0) - th)))))
         t = dist / max(cfg.approach_speed, 1e-6) + turn / max(cfg.turn_rate, 1e-6)
     cx, cy = off_wall(cx, cy, phi, cfg)
-    return np.array([cx, cy, phi]), cfg.run_in, cfg.speed
+    speed = cfg.corner_speed if at_corner(px, py, cfg) else cfg.speed
+    return np.array([cx, cy, phi]), cfg.run_in, speed
 
 
 def strike_goals(

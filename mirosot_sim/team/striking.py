@@ -28,6 +28,7 @@ def strike_config(league: LeagueConfig, **overrides: float) -> StrikeConfig:
         ball_radius=radius,
         # a robot this far from a wall can turn beside it: its half-diagonal
         wall_clearance=robot.size_cm / 200.0 * math.sqrt(2.0),
+        corner=pitch.corner_cm / 100.0,
     )
     values.update(overrides)
     return StrikeConfig(**values)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -181,3 +182,23 @@ def test_every_planner_keeps_its_paths_on_the_field(name):
             assert (np.abs(pts[:, 0]) <= xl + 1e-9).all(), name
             assert (np.abs(pts[:, 1]) <= yl + 1e-9).all(), name
             assert (np.abs(pts).sum(1) <= cut + 1e-9).all(), name
+
+
+def test_a_ball_against_a_corner_face_is_struck_at_the_corner_speed():
+    """A ball 2 mm off a corner triangle's face (as the wall suite places it), at any of
+    the four corners, is struck at corner_speed; one against a side wall, an end wall or
+    in the open at the strike speed; without the corner's size nothing changes."""
+    r = 0.02135
+    cfg = StrikeConfig(half_length=1.1 - r, half_width=0.9 - r, corner=0.07, ball_radius=r)
+    off = 0.07 / 2 + (r + 0.002) * math.sqrt(0.5)
+    start = (0.0, 0.0, 0.0, 0.0)
+    for sx in (-1.0, 1.0):
+        for sy in (-1.0, 1.0):
+            ball = (sx * (1.1 - off), sy * (0.9 - off), 0.0, 0.0)
+            _, _, speed = strike_goal(start, ball, (ball[0] - sx, ball[1] + sy), cfg)
+            assert speed == cfg.corner_speed
+            _, _, plain = strike_goal(start, ball, (0.0, 0.0), replace(cfg, corner=0.0))
+            assert plain == cfg.speed
+    for ball in ((0.5, 0.9 - r - 0.002), (1.1 - r - 0.002, 0.5), (0.8, 0.6), (1.0, 0.9 - 0.08)):
+        _, _, speed = strike_goal(start, (*ball, 0.0, 0.0), (0.0, 0.0), cfg)
+        assert speed == cfg.speed, ball

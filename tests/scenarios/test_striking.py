@@ -7,6 +7,7 @@ frame) in the pymunk world through the project's controller.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -15,8 +16,9 @@ from mirosot_sim.config import load_league
 from mirosot_sim.physics import World
 from mirosot_sim.scenarios import StrikeRunner, StrikeScene, strike_scenes
 from mirosot_sim.scenarios.stats import wilson
-from mirosot_sim.team.striking import FIELD_MARGIN
+from mirosot_sim.team.striking import FIELD_MARGIN, strike_config
 from planners import WheelSpeedController, get_planner
+from planners.strike import at_corner
 
 LEAGUE = load_league("middle")
 AIM = (1.10, 0.0)  # the yellow goal's centre
@@ -117,3 +119,23 @@ def test_on_the_strike_suite_the_bezier_planner_hits_where_it_aims(strikes):
 def test_the_bezier_planner_beats_the_univector_baseline_on_the_same_scenes(strikes):
     ok = {n: sum(r.success(30) for r in rs if r.outcome != "void") for n, rs in strikes.items()}
     assert ok["bezier_like"] > ok["univector"]
+
+
+def test_a_corner_ball_struck_slowly_squeezes_out_along_the_face():
+    """A ball pressed into a corner triangle's face cannot be met square along it (the
+    robot would stand in the walls): the robot presses it into the face and it squeezes
+    out along it. At corner_speed it leaves within 15° of the aim more often than at the
+    full strike speed over the ~100 corner balls of the wall suite's first 300 scenes
+    (measured: 0.61 against 0.45; over 600 scenes 0.59 against 0.46, with the first 100
+    alone 20 against 23 of 44: a small sample does not show it)."""
+    cfg = strike_config(LEAGUE)
+    scenes = [s for s in strike_scenes(300, "wall") if at_corner(s.ball[0], s.ball[1], cfg)]
+    assert len(scenes) >= 90
+    out = {}
+    for speed in (cfg.corner_speed, cfg.speed):
+        runner = StrikeRunner("bezier_like", league=LEAGUE, strike=replace(cfg, corner_speed=speed))
+        valid = [r for r in (runner.run(s) for s in scenes) if r.outcome != "void"]
+        out[speed] = [sum(r.success(d) for r in valid) / len(valid) for d in (15, 30)]
+    slow, fast = out[cfg.corner_speed], out[cfg.speed]
+    assert slow[0] > fast[0] + 0.08, out  # within 15°
+    assert slow[1] >= 0.75, out  # within 30°
