@@ -6,20 +6,11 @@ import math
 
 import numpy as np
 import pytest
+from motion import forward_speed, side_slip
 
 from mirosot_sim import World
 from mirosot_sim.config import GRAVITY, load_league
 from mirosot_sim.state import wrap_angle
-
-
-def forward_speed(row: np.ndarray) -> float:
-    """Speed along the heading (m/s) of a robot state row [x, y, θ, vx, vy, ω]."""
-    return float(row[3] * np.cos(row[2]) + row[4] * np.sin(row[2]))
-
-
-def side_slip(row: np.ndarray) -> float:
-    """|ẋ sin θ − ẏ cos θ| (m/s), paper eq. 12."""
-    return float(abs(row[3] * np.sin(row[2]) - row[4] * np.cos(row[2])))
 
 
 @pytest.mark.parametrize("omega", [10.0, 40.0, 79.0, -50.0])
