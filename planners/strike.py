@@ -32,6 +32,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import accel
+
 
 @dataclass(frozen=True)
 class StrikeConfig:
@@ -191,10 +193,35 @@ def at_corner(x: float, y: float, cfg: StrikeConfig) -> bool:
 def strike_goal(start, ball, aim, cfg: StrikeConfig | None = None):
     """(goal (3,) [x, y, θ], run_in m, speed m/s) for a robot start [x, y, θ, v] to strike
     the ball [x, y, vx, vy] towards the point ``aim`` (x, y)."""
+    x, y, phi, run_in, speed = strike_pose(start, ball, aim, cfg)
+    return np.array([x, y, phi]), run_in, speed
+
+
+_KERNEL = []
+
+
+def _kernel():
+    """The compiled module, imported on first use (it imports numba)."""
+    if not _KERNEL:
+        from . import strike_kernel
+
+        _KERNEL.append(strike_kernel)
+    return _KERNEL[0]
+
+
+def strike_pose(start, ball, aim, cfg: StrikeConfig | None = None):
+    """:func:`strike_goal` as plain floats: (x, y, θ, run_in, speed); compiled
+    (``strike_kernel``) where :func:`planners.accel.enabled`."""
     cfg = cfg or StrikeConfig()
-    x0, y0, th = (float(a) for a in start[:3])
-    bx, by, bvx, bvy = (float(a) for a in ball[:4])
+    x0, y0, th = float(start[0]), float(start[1]), float(start[2])
+    bx, by, bvx, bvy = float(ball[0]), float(ball[1]), float(ball[2]), float(ball[3])
     ax, ay = float(aim[0]), float(aim[1])
+    if accel.enabled():
+        sk = _kernel()
+        cx, cy, phi, speed = sk.strike_goal(
+            x0, y0, th, bx, by, bvx, bvy, ax, ay, sk.strike_params(cfg)
+        )
+        return cx, cy, phi, cfg.run_in, speed
     c = cfg.contact_distance
     t = 0.0
     rolling = bvx * bvx + bvy * bvy > 1e-6  # a ball slower than 1 mm/s is at rest
@@ -217,7 +244,7 @@ def strike_goal(start, ball, aim, cfg: StrikeConfig | None = None):
         t = dist / max(cfg.approach_speed, 1e-6) + turn / max(cfg.turn_rate, 1e-6)
     cx, cy = off_wall(cx, cy, phi, cfg)
     speed = cfg.corner_speed if at_corner(px, py, cfg) else cfg.speed
-    return np.array([cx, cy, phi]), cfg.run_in, speed
+    return cx, cy, phi, cfg.run_in, speed
 
 
 def strike_goals(

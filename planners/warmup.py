@@ -7,6 +7,7 @@ import numpy as np
 from . import accel
 from .controller import WheelSpeedController
 from .registry import get_planner
+from .strike import strike_pose
 
 
 def warm_up() -> None:
@@ -20,3 +21,5 @@ def warm_up() -> None:
     for run_in in (0.0, 0.1):
         path = get_planner("bezier").plan_batch(start, goal, obstacles, run_in=run_in)
         WheelSpeedController().command_batch(path, start[:, :3], start[:, 3], np.zeros(1))
+    for ball in ((0.5, 0.0, 0.0, 0.0), (0.5, 0.0, 0.3, 0.1)):  # at rest and rolling
+        strike_pose((0.0, 0.0, 0.0, 0.0), ball, (1.0, 0.0))

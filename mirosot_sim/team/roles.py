@@ -14,6 +14,15 @@ class Role(IntEnum):
     DEFENDER = 3
 
 
+# the members once: an enum's member lookup costs more than comparing with it (every frame)
+_KEEPER, _STRIKER, _SUPPORTER, _DEFENDER = (
+    Role.GOALKEEPER,
+    Role.STRIKER,
+    Role.SUPPORTER,
+    Role.DEFENDER,
+)
+
+
 def layout(n: int) -> list[Role]:
     """The roles of a team of ``n``: robot 0 keeps goal, then a striker, then defenders and
     supporters in turn (5 a side: keeper, striker, defender, supporter, defender)."""
@@ -40,7 +49,8 @@ def time_to_ball(
     """
     bx, by = ball[0], ball[1]
     out = []
-    for x, y, th, *_ in robots:
+    for row in robots:
+        x, y, th = row[0], row[1], row[2]
         dx, dy = bx - x, by - y
         turn = abs(math.asin(abs(math.sin(math.atan2(dy, dx) - th)))) / turn_rate
         wrong_side = max(0.0, (x - bx) * attack)  # m beyond the ball
@@ -84,13 +94,13 @@ class RoleKeeper:
         others = [i for i in range(1, n) if i != cur]
         n_def = (n - 1) // 2  # layout(): defenders and supporters alternate after the striker
         # keep current defenders unless someone else is clearly deeper
-        old, defender, margin = self.roles, Role.DEFENDER, self.swap_margin_m
+        old, defender, margin = self.roles, _DEFENDER, self.swap_margin_m
         order = sorted(
             others, key=lambda i: float(depth[i]) - (margin if old[i] == defender else 0)
         )
-        roles = [Role.GOALKEEPER] + [Role.SUPPORTER] * (n - 1)
-        roles[cur] = Role.STRIKER
+        roles = [_KEEPER] + [_SUPPORTER] * (n - 1)
+        roles[cur] = _STRIKER
         for i in order[:n_def]:
-            roles[i] = Role.DEFENDER
+            roles[i] = defender
         self.roles = roles
         return roles

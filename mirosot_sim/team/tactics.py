@@ -16,8 +16,9 @@ from mirosot_sim.config.schema import GRAVITY
 from mirosot_sim.pitch import Pitch
 from mirosot_sim.team.roles import Role
 from mirosot_sim.team.striking import FIELD_MARGIN
-from planners import StrikeConfig, strike_goal
+from planners import StrikeConfig, accel
 from planners.field import Field, clamp_point
+from planners.strike import strike_pose
 
 SQRT_HALF = math.sqrt(0.5)
 
@@ -35,11 +36,19 @@ def predict_ball(ball, seconds: float, decel: float) -> tuple[float, float]:
 
 def clamp_to_pitch(x: float, y: float, pitch: Pitch, margin: float) -> tuple[float, float]:
     """A point pulled inside the field, corner triangles cut, by ``margin`` m."""
-    hl, hw = pitch.half_length - margin, pitch.half_width - margin
+    return clamp_xy(x, y, *clamp_limits(pitch, margin))
+
+
+def clamp_limits(pitch: Pitch, margin: float) -> tuple[float, float, float]:
+    """(|x|, |y|, |x| + |y|) limits of :func:`clamp_to_pitch` (m), for :func:`clamp_xy`."""
+    cut = pitch.half_length + pitch.half_width - pitch.corner - margin / SQRT_HALF
+    return pitch.half_length - margin, pitch.half_width - margin, cut
+
+
+def clamp_xy(x: float, y: float, hl: float, hw: float, cut: float) -> tuple[float, float]:
+    """:func:`clamp_to_pitch` with its limits worked out (:func:`clamp_limits`)."""
     x, y = min(max(x, -hl), hl), min(max(y, -hw), hw)
-    excess = (
-        abs(x) + abs(y) - (pitch.half_length + pitch.half_width - pitch.corner - margin / SQRT_HALF)
-    )
+    excess = abs(x) + abs(y) - cut
     if excess > 0:
         x -= math.copysign(excess / 2, x)
         y -= math.copysign(excess / 2, y)
@@ -63,7 +72,11 @@ def wall_normal(x: float, y: float, pitch: Pitch) -> tuple[float, float, float]:
 
 def strike_aim(x: float, y: float, attack: int, pitch: Pitch, strike: StrikeConfig):
     """The point to strike a ball at (x, y) towards: a point of the goal mouth when the
-    strike fits the pitch, else a metre along :func:`strike_direction`."""
+    strike fits the pitch, else a metre along :func:`strike_direction`. Compiled
+    (``aim_kernel``) where :func:`planners.accel.enabled`."""
+    if accel.enabled():
+        ap = _aim_params(pitch, strike)  # first: it imports the kernel
+        return _KERNEL[0].strike_aim(float(x), float(y), float(attack), ap)
     th, at_goal = _direction(x, y, attack, pitch, strike)
     if at_goal:
         g = 0.6 * pitch.goal_half_width
@@ -78,6 +91,29 @@ def _limits(pitch: Pitch) -> tuple[float, float, float, float, float]:
 
 # A face may meet the ball this far (m) off its centre line and still push it square.
 FACE_OFFSET = 0.03
+
+
+_AIM_PARAMS: dict[tuple[int, int], tuple] = {}
+_KERNEL: list = []  # aim_kernel, imported by the first _aim_params (it imports numba)
+
+
+def _aim_params(pitch: Pitch, strike: StrikeConfig):
+    """``aim_kernel``'s vector for a pitch and strike, kept by their identities (hashing
+    the two frozen dataclasses would cost more than the compiled aim)."""
+    key = (id(pitch), id(strike))
+    entry = _AIM_PARAMS.get(key)
+    if entry is not None and entry[0] is pitch and entry[1] is strike:
+        return entry[2]
+    from mirosot_sim.team import aim_kernel
+
+    _KERNEL[:] = [aim_kernel]
+    ap = aim_kernel.aim_params(
+        pitch, _limits(pitch), strike.contact_distance, strike.run_in, FACE_OFFSET, STEPS
+    )
+    if len(_AIM_PARAMS) > 64:
+        _AIM_PARAMS.clear()
+    _AIM_PARAMS[key] = (pitch, strike, ap)  # both kept alive: their ids are not reused
+    return ap
 
 
 def strike_fits(x: float, y: float, th: float, pitch: Pitch, strike: StrikeConfig) -> bool:
@@ -102,6 +138,9 @@ def strike_direction(x: float, y: float, attack: int, pitch: Pitch, strike: Stri
     at the goal mouth where that strike fits the pitch (:func:`strike_fits`), else the
     nearest direction towards it that does, turning to along the nearest wall (towards
     the attacked goal, a robot cannot get behind a ball pinned to the wall)."""
+    if accel.enabled():
+        ap = _aim_params(pitch, strike)
+        return _KERNEL[0].direction(float(x), float(y), float(attack), ap)[0]
     return _direction(x, y, attack, pitch, strike)[0]
 
 
@@ -148,6 +187,17 @@ class Tactics:
         self.strike_speed = 0.8 * top_speed  # m/s through the ball
         self.keeper_line = pitch.half_length - 0.06  # |x| the keeper guards on
         self.wall_zone = robot_radius + 0.03  # a ball this close to a wall is "on" it
+        # worked out once: the pitch is frozen and targets are asked for every frame
+        self._clamp_m = clamp_limits(pitch, self.margin)
+        self._clamp_field = clamp_limits(pitch, FIELD_MARGIN)
+        self._defence_x = (
+            pitch.half_length
+            - pitch.penalty_area_depth
+            - pitch.penalty_arc_depth
+            - self.DEFENCE_OUTSIDE
+        )
+        if accel.enabled():  # compiled (or loaded from numba's cache) before any clock runs
+            strike_aim(0.9 * pitch.half_length, 0.9 * pitch.half_width, 1, pitch, self.strike)
 
     def targets(self, roles: list[Role], robots, ball, side: int):
         """(n, 3) target poses [x, y, θ], (n,) arrival speeds and (n,) run-in lengths for
@@ -163,7 +213,7 @@ class Tactics:
         p, m = self.pitch, self.margin
         attack = -side
         rows = robots.tolist() if hasattr(robots, "tolist") else robots
-        ball = tuple(float(v) for v in ball[:4])
+        ball = (float(ball[0]), float(ball[1]), float(ball[2]), float(ball[3]))
         bx, by = ball[0], ball[1]
         # the members once: an enum's member lookup costs more than comparing with it
         keeper, striker, defender = Role.GOALKEEPER, Role.STRIKER, Role.DEFENDER
@@ -211,7 +261,7 @@ class Tactics:
                 # well in front of the defence line: the defenders and the keeper hold the
                 # penalty area (more than three of a team in it is a penalty kick)
                 x = side * min(side * x, self.defence_x - self.SUPPORT_GAP)
-            x, y = clamp_to_pitch(x, y, p, m)
+            x, y = clamp_xy(x, y, *self._clamp_m)
             # field players stay out of their own goal area: two defenders there is a penalty
             if x * side > front and abs(y) < p.goal_area_half_width + m:
                 x = side * front
@@ -231,8 +281,7 @@ class Tactics:
     def defence_x(self) -> float:
         """|x| of the defence line: just outside the front of the penalty area and its arc
         (m): one straight line, so that defenders sliding along it never meet."""
-        p = self.pitch
-        return p.half_length - p.penalty_area_depth - p.penalty_arc_depth - self.DEFENCE_OUTSIDE
+        return self._defence_x
 
     def defence_spot(self, bx: float, by: float, side: int, n_def: int, k: int):
         """(x, y) of defender k of n_def: where the line from the ball to the own goal's
@@ -258,13 +307,13 @@ class Tactics:
 
     def _strike(self, row, ball, aim) -> tuple[tuple[float, float, float], float, float]:
         """The contact pose, run-in and speed to strike ``ball`` towards ``aim``."""
-        x, y, th, vx, vy = (float(a) for a in row[:5])
+        x, y, th, vx, vy = float(row[0]), float(row[1]), float(row[2]), row[3], row[4]
         start = (x, y, th, vx * math.cos(th) + vy * math.sin(th))
-        goal, length, speed = strike_goal(start, ball, aim, self.strike)
+        gx, gy, phi, length, speed = strike_pose(start, ball, aim, self.strike)
         # the contact pose of a ball at a wall may lie in it: the nearest place the robot
         # can be (as near the wall as its planner lets it)
-        x, y = clamp_to_pitch(float(goal[0]), float(goal[1]), self.pitch, FIELD_MARGIN)
-        return (x, y, float(goal[2])), length, speed
+        x, y = clamp_xy(gx, gy, *self._clamp_field)
+        return (x, y, phi), length, speed
 
     def _keeper(self, ball: tuple, side: int):
         """(pose, arrival speed, aim): the keeper's spot on its line and, when a slow ball

@@ -136,16 +136,18 @@ class Team:
     def _unjam(self, rows: list, goals: list, arrive: list, run_in: list):
         """Send robots that are blocked short of their targets backwards, away from whatever
         blocks them (in place on the rows of ``goals``, ``arrive`` and ``run_in``)."""
-        for i, (x, y, th, vx, vy, _) in enumerate(rows):
-            if self._backing[i] == 0:
+        backing, stalled, limit = self._backing, self._stalled, self.STALL_FRAMES
+        for i, row in enumerate(rows):
+            if backing[i] == 0:
+                x, y, th = row[0], row[1], row[2]
                 gx, gy = goals[i][0], goals[i][1]
                 far = math.hypot(gx - x, gy - y) > 0.05
-                slow = math.hypot(vx, vy) < 0.05
-                self._stalled[i] = self._stalled[i] + 1 if (far and slow) else 0
-                if self._stalled[i] < self.STALL_FRAMES:
+                slow = math.hypot(row[3], row[4]) < 0.05
+                stalled[i] = stalled[i] + 1 if (far and slow) else 0
+                if stalled[i] < limit:
                     continue
-                self._stalled[i] = 0
-                self._backing[i] = self.BACK_FRAMES
+                stalled[i] = 0
+                backing[i] = self.BACK_FRAMES
                 # straight back along the heading, whichever face points away from the goal
                 ux, uy = math.cos(th), math.sin(th)
                 if ux * (gx - x) + uy * (gy - y) > 0:
@@ -155,7 +157,7 @@ class Team:
                 bx = min(max(bx, -self._pitch.half_length + m), self._pitch.half_length - m)
                 by = min(max(by, -self._pitch.half_width + m), self._pitch.half_width - m)
                 self._back_to[i] = (bx, by, th)
-            self._backing[i] -= 1
+            backing[i] -= 1
             goals[i] = self._back_to[i]
             arrive[i] = 0.0
             run_in[i] = 0.0
@@ -169,21 +171,22 @@ class Team:
         end on either face (the controller aligns either). Point it the way the robot
         arrives, so that its path does not curl round to come in the other way (in
         place on the rows of ``goals``)."""
-        for i, (x, y, *_) in enumerate(rows):
+        flipped, near, axis = self._flipped, self.AXIS_NEAR, self.AXIS_COS
+        for i, row in enumerate(rows):
             if arrive[i] > 0.0 or run_in[i] > 0.0:
-                self._flipped[i] = False  # a strike: the heading is the hitting angle
+                flipped[i] = False  # a strike: the heading is the hitting angle
                 continue
             gx, gy, th = goals[i]
             th = float(th)
-            dx, dy = gx - x, gy - y
+            dx, dy = gx - row[0], gy - row[1]
             d = math.hypot(dx, dy)
-            if d > self.AXIS_NEAR:
+            if d > near:
                 c = (math.cos(th) * dx + math.sin(th) * dy) / d
-                if c < -self.AXIS_COS:
-                    self._flipped[i] = True
-                elif c > self.AXIS_COS:
-                    self._flipped[i] = False
-            if self._flipped[i]:
+                if c < -axis:
+                    flipped[i] = True
+                elif c > axis:
+                    flipped[i] = False
+            if flipped[i]:
                 goals[i] = (gx, gy, math.remainder(th + math.pi, 2.0 * math.pi))
 
     # an opponent this close (m, centres) to the ball contests it
@@ -201,15 +204,19 @@ class Team:
         if not striking or not others:
             return touch
         p = self._pitch
-        bx, by = ball[0], ball[1]
+        bx, by, r = ball[0], ball[1], self.CONTEST
         line, half = p.half_length - p.goal_area_depth, p.goal_area_half_width
-        near = tuple(
-            j
-            for j, (x, y, *_) in enumerate(others)
-            if _within(x - bx, y - by, self.CONTEST) and not (-side * x >= line and abs(y) <= half)
-        )
+        near = []
+        for j, row in enumerate(others):
+            x, y = row[0], row[1]
+            # the box first: most opponents are far from the ball
+            if abs(x - bx) >= r or abs(y - by) >= r or not _within(x - bx, y - by, r):
+                continue
+            if not (-side * x >= line and abs(y) <= half):
+                near.append(j)
         if not near:
             return touch
+        near = tuple(near)
         order = self._contest_order(obstacles.shape[1], len(others), near)
         for i in striking:
             obstacles[i] = obstacles[i, order]
@@ -289,8 +296,9 @@ class Team:
             idx, poses = targets
             goals[idx], arrive[idx], run_in[idx] = poses[:, :3], poses[:, 3], 0.0
         # [x, y, θ, forward speed]
+        cos, sin = math.cos, math.sin
         starts = np.array(
-            [(x, y, th, vx * math.cos(th) + vy * math.sin(th)) for x, y, th, vx, vy, _ in rows]
+            [(r[0], r[1], r[2], r[3] * cos(r[2]) + r[4] * sin(r[2])) for r in rows]
         ).reshape(n, 4)
         # every other robot and the ball (a strike's run-in may touch the ball it strikes)
         points = np.concatenate([own[:, :2], others[:, :2], ball[None, :2]])

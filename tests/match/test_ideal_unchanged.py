@@ -1,8 +1,10 @@
 """Under the ideal preset the world and a match play exactly what the code without the
 presets plays (digests of every frame's state made with that code: the world's with commit
 f27d6ae, the match's with main's 54a8ac4, re-made after the strike's longer run-in
-(merge of branch strike onto 53b78c5) with the camera, estimator, radio and drive model made to
-raise: none of them runs under the ideal preset).
+(merge of branch strike onto 53b78c5), the compiled one again when the strike's contact
+pose and aim were compiled (numba's libm hypot differs from Python's in the last bit now
+and then; the numpy digest stayed), with the camera, estimator, radio and drive model
+made to raise: none of them runs under the ideal preset).
 
 A change that is meant to alter play (team play, physics) changes these digests too:
 re-make them with ``python tests/match/test_ideal_unchanged.py`` on the code whose play
@@ -25,7 +27,7 @@ from mirosot_sim.state import TEAMS
 DIGESTS = {
     "compiled": (
         "2f5926071e3e7a475fa85992a63019f17e15b0ecd4e0f8ae8702e86e9160e25f",
-        "b98396075d0b2ed290edb8c0e682bb4fab37815ff9b3d65a21c905352af7c80a",
+        "7fdd3bf5dbec5ed45a2464cb46ffc87d18f4c4835b79d8da6be73722ff269440",
     ),
     "numpy": (
         "4710f2d1f258db1070529b3cb76ced24fcc09ef25f1ab794b8e0a6838d019712",
