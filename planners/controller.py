@@ -282,7 +282,8 @@ class WheelSpeedController:
     def _command(self, st, meas: np.ndarray, dt: float) -> np.ndarray:
         B = st.s.shape[0]
         meas = _finite(meas)
-        np.clip(meas[:, 5], 0.0, self.max_speed, out=meas[:, 5])
+        arrive = meas[:, 5]  # clipped to [0, max speed] (two ufuncs: np.clip costs 2 µs more)
+        np.minimum(np.maximum(arrive, 0.0, out=arrive), self.config.max_speed, out=arrive)
         if accel.enabled():
             from . import controller_kernel
 
