@@ -27,10 +27,12 @@ class TrialJob:
     planner: PlannerSpec
     seed: int
     league: str = "middle"
+    preset: str | None = None  # None: the league's own
 
     @property
     def key(self) -> str:
-        return f"{self.suite_label}|{self.planner.label}|{self.seed}|{self.league}"
+        key = f"{self.suite_label}|{self.planner.label}|{self.seed}|{self.league}"
+        return key if self.preset is None else f"{key}|{self.preset}"
 
 
 @dataclass(frozen=True)
@@ -43,43 +45,50 @@ class GameJob:
     a_colour: str
     seconds: float
     league: str = "middle"
+    preset: str | None = None  # None: the league's own
 
     @property
     def key(self) -> str:
         parts = (self.a.label, self.b.label, self.seed, self.a_colour, repr(self.seconds))
-        return "|".join(map(str, (*parts, self.league)))
+        key = "|".join(map(str, (*parts, self.league)))
+        return key if self.preset is None else f"{key}|{self.preset}"
 
 
-def trial_jobs(suites, planners, seeds, league: str = "middle") -> list[TrialJob]:
+def trial_jobs(
+    suites, planners, seeds, league: str = "middle", preset: str | None = None
+) -> list[TrialJob]:
     """Every seed of every suite (:class:`~mirosot_sim.scenarios.suites.Suite` or name)
-    for every planner configuration."""
+    for every planner configuration, under ``preset`` (None: the league's)."""
     from mirosot_sim.scenarios.suites import load_suite
 
     suites = [load_suite(s) if isinstance(s, str) else s for s in suites]
     return [
-        TrialJob(s.name, s.overrides, s.label, p, seed, league)
+        TrialJob(s.name, s.overrides, s.label, p, seed, league, preset)
         for s in suites
         for p in planners
         for seed in seeds
     ]
 
 
-_RUNNERS: dict[tuple, object] = {}  # per process: (suite, planner, league) -> SuiteRunner
+_RUNNERS: dict[tuple, object] = {}  # per process: (suite, planner, league, preset) -> runner
 
 
 def _runner(job: TrialJob):
-    k = (job.suite, job.overrides, job.planner, job.league)
+    k = (job.suite, job.overrides, job.planner, job.league, job.preset)
     runner = _RUNNERS.get(k)
     if runner is None:
         from mirosot_sim.scenarios.suites import load_suite
 
         suite = load_suite(job.suite, dict(job.overrides))
-        runner = _RUNNERS[k] = suite.runner(job.planner.name, job.planner.kwargs, job.league)
+        runner = _RUNNERS[k] = suite.runner(
+            job.planner.name, job.planner.kwargs, job.league, job.preset
+        )
     return runner
 
 
 def run_trial(job: TrialJob, workers: int, backend: str) -> TrialRecord:
-    o = _runner(job).run(job.seed)
+    runner = _runner(job)
+    o = runner.run(job.seed)
     m = o.metrics
     return TrialRecord(
         key=job.key,
@@ -102,6 +111,7 @@ def run_trial(job: TrialJob, workers: int, backend: str) -> TrialRecord:
         replans=m.replans,
         workers=workers,
         backend=backend,
+        preset=runner.preset,
     )
 
 
@@ -116,6 +126,7 @@ def run_game(job: GameJob, workers: int, backend: str) -> GameRecord:
         seed=job.seed,
         blue_params=blue.kwargs,
         yellow_params=yellow.kwargs,
+        preset=job.preset,
     )
     r = match.run(seconds=job.seconds)
     a, b = job.a_colour, "yellow" if job.a_colour == "blue" else "blue"
@@ -138,6 +149,7 @@ def run_game(job: GameJob, workers: int, backend: str) -> GameRecord:
         wall_seconds=r.wall_seconds,
         workers=workers,
         backend=backend,
+        preset=r.preset,
     )
 
 
@@ -148,10 +160,12 @@ def failed(job: TrialJob | GameJob, workers: int, backend: str, error: str):
         return TrialRecord(
             job.key, job.suite_label, job.planner.label, job.seed, "error", None, "error",
             nan, nan, nan, nan, 0, nan, nan, nan, nan, nan, 0, workers, backend, error,
+            job.preset or "",
         )  # fmt: skip
     return GameRecord(
         job.key, job.a.label, job.b.label, job.seed, job.a_colour, job.seconds, "error",
         0, 0, 0, 0, math.nan, 0, math.nan, math.nan, workers, backend, error,
+        job.preset or "",
     )  # fmt: skip
 
 

@@ -48,6 +48,7 @@ class TrialRecord:
     workers: int  # trials running in parallel when this one was measured
     backend: str
     error: str = ""
+    preset: str = ""  # what it played under (ideal, real, a preset file's name)
 
 
 @dataclass(frozen=True)
@@ -73,6 +74,7 @@ class GameRecord:
     workers: int
     backend: str
     error: str = ""
+    preset: str = ""  # what it played under (ideal, real, a preset file's name)
 
 
 def _cell(v: object) -> str:

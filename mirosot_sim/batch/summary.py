@@ -79,11 +79,21 @@ def _digits(col: str) -> int:
     return 0 if col.startswith("plan_us") else 3 if col in ("min_clearance_m",) else 2
 
 
-def markdown(rows: Sequence[Row], workers: int, backend: str, errors: Sequence[TrialRecord]) -> str:
-    """The summary.md of a comparison."""
+def markdown(
+    rows: Sequence[Row],
+    workers: int,
+    backend: str,
+    errors: Sequence[TrialRecord],
+    league: str = "",
+    preset: str = "",
+) -> str:
+    """The summary.md of a comparison (``league`` and ``preset``: what it played on)."""
+    parts = [f"{league} league" if league else "", f"preset {preset}" if preset else ""]
+    where = ", ".join(p for p in parts if p)
     out = [
         "# Planner comparison",
         "",
+        *([f"{where[0].upper()}{where[1:]}.", ""] if where else []),
         "Each cell: the mean (success: the share) and its 95 % confidence interval "
         "(Wilson score interval for success, normal interval for means). Time to target is "
         "averaged over successful trials, heading error over trials that arrived, clearance "

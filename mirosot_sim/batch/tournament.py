@@ -36,10 +36,12 @@ def game_jobs(
     seeds: Sequence[int],
     seconds: float,
     league: str = "middle",
+    preset: str | None = None,
 ) -> list[GameJob]:
-    """Per pairing and seed, one game in each colour."""
+    """Per pairing and seed, one game in each colour, under ``preset`` (None: the
+    league's)."""
     return [
-        GameJob(a, b, seed, colour, seconds, league)
+        GameJob(a, b, seed, colour, seconds, league, preset)
         for a, b in pairs
         for seed in seeds
         for colour in COLOURS
@@ -143,13 +145,16 @@ def markdown(
     seconds: float,
     league: str,
     errors: Sequence[GameRecord],
+    preset: str = "",
 ) -> str:
-    """The summary.md of a tournament."""
+    """The summary.md of a tournament (``preset``: what the games played under)."""
     seed_text = f"{seeds[0]}–{seeds[-1]}" if seeds else "none"
+    where = f", preset {preset}" if preset else ""
     out = [
         "# Tournament",
         "",
-        f"{league} league; each pairing played over seeds {seed_text}, every seed in both "
+        f"{league} league{where}; each pairing played over seeds {seed_text}, every seed in "
+        "both "
         f"colours (and so at both ends), games of {seconds:g} s. Figures from A's side: "
         "shares of wins, draws and losses with 95 % Wilson intervals; goal difference per "
         "game with a 95 % normal interval.",

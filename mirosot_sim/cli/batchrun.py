@@ -11,11 +11,18 @@ from mirosot_sim.batch import backends
 from mirosot_sim.batch.engine import BatchReport, Interrupted, run_batch
 from mirosot_sim.batch.records import ResultStore
 from mirosot_sim.cli.progress import COMPILING, Progress, note_if_slow
+from mirosot_sim.config import load_league, with_preset
 
 
 def add_backend_args(p: argparse.ArgumentParser, what: str) -> None:
     p.add_argument("--out", required=True, metavar="DIR", help="folder for results and figures")
     p.add_argument("--league", default="middle", help="league name or TOML path (default middle)")
+    p.add_argument(
+        "--preset",
+        default=None,
+        help="ideal or real (or a preset TOML path): vision, radio, motors and robots as "
+        "README 'Presets' describes (default: the league's own); every row records it",
+    )
     p.add_argument(
         "--workers",
         type=int,
@@ -38,10 +45,15 @@ def add_backend_args(p: argparse.ArgumentParser, what: str) -> None:
 
 
 def check_backend_args(args: argparse.Namespace) -> None:
+    """Refuse bad options before any job runs: the league and preset load here."""
     if args.workers < 1:
         raise ValueError(f"--workers must be >= 1, got {args.workers}")
     if args.address and args.backend != "ray":
         raise ValueError("--address is for --backend ray")
+    league = load_league(args.league)
+    if args.preset is not None:
+        league = with_preset(league, args.preset, "--preset")
+    args.preset_name = league.preset.name  # what the rows will say they played under
 
 
 def _clock(seconds: float) -> str:

@@ -67,7 +67,7 @@ def run(args: argparse.Namespace) -> int:
     for suite in suites:  # parameters no scene fits: refuse now, not once per trial
         suite.scene(args.first_seed)
     seeds = range(args.first_seed, args.first_seed + args.trials)
-    jobs = trial_jobs(suites, specs, seeds, args.league)
+    jobs = trial_jobs(suites, specs, seeds, args.league, args.preset)
     out = Path(args.out)
     store = ResultStore(out / "results.csv", TrialRecord)
     report, stopped = execute(jobs, store, args, "trials")
@@ -76,7 +76,9 @@ def run(args: argparse.Namespace) -> int:
     errors = [r for r in records if r.status != "ok"]
     workers = sorted({r.workers for r in records})
     backend = ", ".join(sorted({r.backend for r in records}))
-    write_text_atomic(out / "summary.md", markdown(rows, _join(workers), backend, errors))
+    presets = ", ".join(sorted({r.preset for r in records if r.preset})) or args.preset_name
+    text = markdown(rows, _join(workers), backend, errors, args.league, presets)
+    write_text_atomic(out / "summary.md", text)
     if records:
         compare_plots(records, rows, out)
     print(format_table(*table_rows(rows)))

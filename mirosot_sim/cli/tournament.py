@@ -71,14 +71,16 @@ def run(args: argparse.Namespace) -> int:
     if not pairs:
         raise ValueError("no pairings: give at least two configurations (or --opponents)")
     seeds = list(range(args.first_seed, args.first_seed + args.seeds))
-    jobs = game_jobs(pairs, seeds, args.seconds, args.league)
+    jobs = game_jobs(pairs, seeds, args.seconds, args.league, args.preset)
     out = Path(args.out)
     store = ResultStore(out / "results.csv", GameRecord)
     report, stopped = execute(jobs, store, args, "games")
     records = [store.rows[j.key] for j in jobs if j.key in store.rows]
     rows = standings(pairs, records)
     errors = [r for r in records if r.status != "ok"]
-    write_text_atomic(out / "summary.md", markdown(rows, seeds, args.seconds, args.league, errors))
+    presets = ", ".join(sorted({r.preset for r in records if r.preset})) or args.preset_name
+    text = markdown(rows, seeds, args.seconds, args.league, errors, presets)
+    write_text_atomic(out / "summary.md", text)
     labels, table = cross_table(rows)
     cross_table_plot(labels, table, out)
     print(format_table(*table_rows(rows)))

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from mirosot_sim.config import LeagueConfig, load_league
+from mirosot_sim.config import LeagueConfig, load_league, with_preset
 from mirosot_sim.physics import World
 from mirosot_sim.scenarios.metrics import Tracker, TrialMetrics
 from mirosot_sim.scenarios.pose import PassageSuite, PoseScene, PoseSuite
@@ -51,8 +51,14 @@ class PoseRunner:
         params: dict | None = None,
         league: str | LeagueConfig = "middle",
         suite: PoseSuite | PassageSuite | None = None,
+        preset: str | None = None,
     ) -> None:
+        """``preset`` (None: the league's): the world's drive and the robots' spread; a
+        pose trial's robot sees its own state exactly and commands it undelayed."""
         self.league = league if isinstance(league, LeagueConfig) else load_league(league)
+        if preset is not None:
+            self.league = with_preset(self.league, preset)
+        self.preset = self.league.preset.name
         self._worlds: dict[int, World] = {}
         world = self._world(0)
         spec = world.robot

@@ -81,26 +81,39 @@ class Suite:
         return fig4_scene(seed, pitch, self.config)
 
     def runner(
-        self, planner: str, params: dict | None = None, league: str | LeagueConfig = "middle"
+        self,
+        planner: str,
+        params: dict | None = None,
+        league: str | LeagueConfig = "middle",
+        preset: str | None = None,
     ) -> SuiteRunner:
-        return SuiteRunner(self, planner, params, league)
+        """A runner under ``preset`` (``ideal``, ``real``, a preset TOML path; None: the
+        league's)."""
+        return SuiteRunner(self, planner, params, league, preset)
 
 
 class SuiteRunner:
     """Plays a suite's scenes for one planner configuration."""
 
     def __init__(
-        self, suite: Suite, planner: str, params: dict | None, league: str | LeagueConfig
+        self,
+        suite: Suite,
+        planner: str,
+        params: dict | None,
+        league: str | LeagueConfig,
+        preset: str | None = None,
     ) -> None:
         self.suite = suite
         cfg = suite.config
         if suite.generator in ("strike", "fig4"):
             strike_suite = cfg if isinstance(cfg, StrikeSuite) else StrikeSuite(seconds=cfg.seconds)
-            self._strike = StrikeRunner(planner, params, league, suite=strike_suite)
+            self._strike = StrikeRunner(planner, params, league, suite=strike_suite, preset=preset)
             self.pitch = self._strike._world(0).pitch
+            self.preset = self._strike.preset
         else:
-            self._pose = PoseRunner(planner, params, league, suite=cfg)
+            self._pose = PoseRunner(planner, params, league, suite=cfg, preset=preset)
             self.pitch = self._pose._world(0).pitch
+            self.preset = self._pose.preset
 
     def run(self, seed: int) -> Outcome:
         """Scene ``seed`` of the suite, played."""

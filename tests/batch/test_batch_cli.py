@@ -121,3 +121,35 @@ def test_ctrl_c_keeps_the_finished_trials_writes_the_summary_and_exits_130(
     assert "interrupted: 2 of 5 trials kept" in capsys.readouterr().err
     assert len(_rows(tmp_path / "results.csv")) == 2
     assert "| `straight` | 2 |" in (tmp_path / "summary.md").read_text()
+
+
+def test_compare_and_tournament_play_under_the_preset_asked_for_and_record_it(tmp_path, capsys):
+    args = ["compare", "--planners", "bezier_like", "--suite", "strike", "--trials", "3"]
+    args += ["--workers", "1", "--out", str(tmp_path)]
+    assert main(args) == 0
+    assert main([*args, "--preset", "real"]) == 0  # the same folder: other trials, not redone
+    rows = _rows(tmp_path / "results.csv")
+    by = {p: [r for r in rows if r["preset"] == p] for p in ("ideal", "real")}
+    assert len(by["ideal"]) == 3 and len(by["real"]) == 3
+    # the striker saw through the camera's delay and drove the real motors: other figures
+    key = ("time_s", "distance_m", "angle_deg")
+    assert [tuple(r[k] for k in key) for r in by["ideal"]] != [
+        tuple(r[k] for k in key) for r in by["real"]
+    ]
+    assert "preset real" in (tmp_path / "summary.md").read_text()
+
+    games = ["tournament", "--planners", "bezier_like", "--opponents", "straight", "--seeds", "1"]
+    games += ["--seconds", "1", "--league", "small", "--workers", "1", "--preset", "real"]
+    assert main([*games, "--out", str(tmp_path / "cup")]) == 0
+    assert {r["preset"] for r in _rows(tmp_path / "cup" / "results.csv")} == {"real"}
+    assert "small league, preset real" in (tmp_path / "cup" / "summary.md").read_text()
+
+
+@pytest.mark.parametrize("command", ["compare", "tournament"])
+def test_an_unknown_preset_exits_2_before_anything_runs(tmp_path, capsys, command):
+    args = [command, "--planners", "bezier,straight", "--preset", "martian"]
+    assert main([*args, "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
+    assert "martian" in err and "--preset" in err, err
+    assert not (tmp_path / "results.csv").exists()
