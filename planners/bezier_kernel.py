@@ -210,9 +210,10 @@ def _within(ox, oy, box, reach):
 
 
 @_jit
-def _closest(px, py, obs, gx, gy, struck, clearance, idx, d2, look):
+def _closest(px, py, obs, gx, gy, gth, struck, clearance, idx, d2, look):
     """Each obstacle's closest checked sample (the struck one is not checked within the
-    clearance of the goal); obstacles with ``look`` False are skipped (d2 = inf)."""
+    clearance of the goal, where not ahead of it: clearance.checked); obstacles with
+    ``look`` False are skipped (d2 = inf)."""
     m, k = px.shape[0], obs.shape[0]
     for j in range(k):
         best, at = np.inf, 0
@@ -225,10 +226,13 @@ def _closest(px, py, obs, gx, gy, struck, clearance, idx, d2, look):
                     if d < best:
                         best, at = d, i
             else:
+                c, s = math.cos(gth), math.sin(gth)
                 for i in range(m):
                     dx, dy = px[i] - ox, py[i] - oy
                     d = dx * dx + dy * dy
-                    if d < best and math.hypot(px[i] - gx, py[i] - gy) >= clearance:
+                    if d < best and (
+                        math.hypot(px[i] - gx, py[i] - gy) >= clearance or dx * c + dy * s > 0.0
+                    ):
                         best, at = d, i
         idx[j], d2[j] = at, best
 
@@ -429,7 +433,7 @@ def plan(
             box = _bbox(px, py)
             for j in range(k):
                 seen[j] = _within(ob[j, 0], ob[j, 1], box, fp[F_CORRIDOR] + R)
-            _closest(px, py, ob, gx, gy, struck, R, idx, d2, seen)
+            _closest(px, py, ob, gx, gy, gth, struck, R, idx, d2, seen)
             _passing_sides(px, py, idx, ob, R, xl, yl, cut, pa, pb, pc, sides, seen)
             n_near = 0
             for j in range(k):
@@ -474,7 +478,7 @@ def plan(
                 seen[j] = _within(ob[j, 0], ob[j, 1], box, reach)
             for a in range(n_mem):
                 seen[mem_j[a]] = True
-            _closest(px, py, ob, gx, gy, struck, R, idx, d2, seen)
+            _closest(px, py, ob, gx, gy, gth, struck, R, idx, d2, seen)
             any_bad = False
             for j in range(k):
                 bad[j] = d2[j] < need[j] * need[j] + allow
@@ -589,7 +593,7 @@ def plan(
             points[b, i, 0], points[b, i, 1] = points[b, M - 1, 0], points[b, M - 1, 1]
             s[b, i], heading[b, i], curv[b, i] = s[b, M - 1], heading[b, M - 1], 0.0
         clear, low, tight_s, blocked_s = _report(
-            points[b], s[b], M, ob, need, struck, gx, gy, R, fp[F_MARGIN], kside, kfront, khalf
+            points[b], s[b], M, ob, need, struck, gx, gy, gth, R, fp[F_MARGIN], kside, kfront, khalf
         )
         ints[0, b], ints[1, b], ints[2, b], ints[3, b] = clear, repaired, face, M
         dmin[b], tight[b], blocked[b] = low, tight_s, blocked_s
@@ -617,7 +621,7 @@ def _polygon(x0, y0, ax, ay, mem_x, mem_y, n_mem, tail_x, tail_y, n_tail, cx, cy
 
 
 @_jit
-def _report(pts, s, M, obs, need, struck, gx, gy, clearance, margin, kside, kfront, khalf):
+def _report(pts, s, M, obs, need, struck, gx, gy, gth, clearance, margin, kside, kfront, khalf):
     """clearance.report for the first M samples of pts."""
     k = obs.shape[0]
     into = _entering(pts, M, kside, kfront, khalf)
@@ -638,6 +642,7 @@ def _report(pts, s, M, obs, need, struck, gx, gy, clearance, margin, kside, kfro
     near_goal = np.empty(M, dtype=np.bool_)
     for i in range(M):
         near_goal[i] = math.hypot(pts[i, 0] - gx, pts[i, 1] - gy) < clearance
+    cg, sg = math.cos(gth), math.sin(gth)
     low = np.inf
     first_tight = first_blocked = M  # the first sample breaking each rule
     for j in range(k):
@@ -649,9 +654,9 @@ def _report(pts, s, M, obs, need, struck, gx, gy, clearance, margin, kside, kfro
         lim_tight, lim_touch = need[j] * need[j] + allow, touch * touch + allow
         skip = struck[j]
         for i in range(M):
-            if skip and near_goal[i]:
-                continue
             dx, dy = pts[i, 0] - ox, pts[i, 1] - oy
+            if skip and near_goal[i] and dx * cg + dy * sg <= 0.0:
+                continue
             d = dx * dx + dy * dy
             if d < low:
                 low = d

@@ -219,7 +219,7 @@ def plan_one(
     gx, gy, gth, run_in, limits, box = robot_field(
         cfg, x0, y0, float(goal[0]), float(goal[1]), float(goal[2]), run_in, keep
     )
-    G = np.array([gx, gy])
+    G = np.array([gx, gy, gth])
     struck = touchable(obs, gx, gy, touch, cfg.strike_radius, R)
     ex, ey, length, direct = run_in_end(x0, y0, th, v, gx, gy, gth, run_in, limits, obs, R, struck)
     face = choose_face(
@@ -270,7 +270,7 @@ def plan_one(
     sides = np.zeros((k, 2))  # the way each obstacle's point pushes the curve (unit)
     if k and not direct:
         ref = _evaluate(np.array(head + tail), lam, m, P0)
-        idx, d2 = _closest(ref, obs, rules.checked(ref, G, struck, R))
+        idx, d2 = _closest(ref, obs, rules.checked(ref, G, struck, R, obs))
         # only obstacles round the way matter here (the kernel looks at no others)
         seen = np.flatnonzero(around(ref, obs, cfg.corridor + R))
         sides[seen] = passing_sides(ref, idx[seen], obs[seen], R, limits)
@@ -291,7 +291,7 @@ def plan_one(
     for it in range(cfg.max_repair_iters if (cfg.repair and k and not direct) else 0):
         h = np.hypot(*np.diff(pts, axis=0).T)
         allow = 0.25 * float(h.max()) ** 2
-        idx, d2 = _closest(pts, obs, rules.checked(pts, G, struck, R))
+        idx, d2 = _closest(pts, obs, rules.checked(pts, G, struck, R, obs))
         bad = [j for j in range(k) if d2[j] < need[j] ** 2 + allow]
         if it == 0:
             repaired = bool(bad)

@@ -9,7 +9,11 @@ A path (a polyline of samples) must keep ``clearance`` R = robot radius + obstac
   not through it, and replanning frame after frame cannot creep it into contact;
 - the ball the robot plays (given apart from the robots, and centred within
   ``strike_radius`` of the goal), and what the caller says contests it, are not checked
-  where the path is within R of the goal: touching them there is the point;
+  where the path is within R of the goal and not ahead of them (along the goal's
+  heading): touching them there is the point, but a path that reaches the goal round the
+  ball's far side must go round it, not through it (it struck the ball backwards: 30 of
+  the 59 strikes off by more than 30° in 600 open strike scenes for bezier; with this
+  rule 53 such strikes, 45 instead of 50 for bezier_like, a few more stalls);
 - samples are checked with the polyline allowance h²/4 (h the longest segment): if every
   sample is at least sqrt(r² + h²/4) from an obstacle, every point of the polyline is at
   least r from it;
@@ -60,10 +64,26 @@ def required(
     return need, struck
 
 
-def checked(points: np.ndarray, goal: np.ndarray, struck: np.ndarray, clearance: float):
-    """(m, k) mask of the (sample, obstacle) pairs the rules apply to."""
+def checked(
+    points: np.ndarray,
+    goal: np.ndarray,
+    struck: np.ndarray,
+    clearance: float,
+    obstacles: np.ndarray | None = None,
+):
+    """(m, k) mask of the (sample, obstacle) pairs the rules apply to. With the goal's
+    heading (goal [x, y, θ]) and the obstacles, a sample ahead of a struck obstacle's
+    centre along that heading is checked against it even near the goal (see the module
+    docstring)."""
     near_goal = np.hypot(points[:, 0] - goal[0], points[:, 1] - goal[1]) < clearance
-    return ~(near_goal[:, None] & struck[None, :])
+    exempt = near_goal[:, None] & struck[None, :]
+    if obstacles is not None and goal.shape[0] > 2:
+        c, s = math.cos(goal[2]), math.sin(goal[2])
+        ahead = (points[:, None, 0] - obstacles[None, :, 0]) * c + (
+            points[:, None, 1] - obstacles[None, :, 1]
+        ) * s
+        exempt &= ahead <= 0.0
+    return ~exempt
 
 
 def report(
@@ -88,7 +108,7 @@ def report(
     h = np.hypot(*np.diff(points, axis=0).T)
     allow = 0.25 * float(h.max()) ** 2 if h.size else 0.0
     d2 = ((points[:, None, :] - obstacles[None, :, :]) ** 2).sum(-1)  # (m, k)
-    mask = checked(points, goal, struck, clearance)
+    mask = checked(points, goal, struck, clearance, obstacles)
     low = np.where(mask, d2, np.inf).min() - allow
     dmin = math.sqrt(max(low, 0.0)) if math.isfinite(low) else math.inf
     if dmin >= FAR * clearance:

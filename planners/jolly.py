@@ -78,7 +78,7 @@ class JollyCubicPlanner(Planner):
             if obs.shape[0]:
                 need, struck = rules.required(p0, obs, cfg.clearance, prep.struck[b], cfg.margin)
                 d_obs = np.hypot(*(pts[:, :, None, :] - obs[None, None]).transpose(3, 0, 1, 2))
-                mask = rules.checked(pts.reshape(-1, 2), goals[b], struck, cfg.clearance)
+                mask = rules.checked(pts.reshape(-1, 2), goals[b], struck, cfg.clearance, obs)
                 free = np.where(mask.reshape(d_obs.shape), d_obs - need, np.inf).min((1, 2))
                 slack = np.minimum(slack, free)
             ok = slack >= 0.0

@@ -2,7 +2,8 @@
 presets plays (digests of every frame's state made with that code: the world's with commit
 f27d6ae, the match's with main's 54a8ac4, re-made after the strike's longer run-in
 (merge of branch strike onto 53b78c5) with the camera, estimator, radio and drive model made to
-raise: none of them runs under the ideal preset).
+raise: none of them runs under the ideal preset; the match's re-made again when a path
+near its goal may no longer pass through the ball from its far side, branch hit).
 
 A change that is meant to alter play (team play, physics) changes these digests too:
 re-make them with ``python tests/match/test_ideal_unchanged.py`` on the code whose play
@@ -25,11 +26,11 @@ from mirosot_sim.state import TEAMS
 DIGESTS = {
     "compiled": (
         "2f5926071e3e7a475fa85992a63019f17e15b0ecd4e0f8ae8702e86e9160e25f",
-        "b98396075d0b2ed290edb8c0e682bb4fab37815ff9b3d65a21c905352af7c80a",
+        "a6c07d342ddcbc88b9976c440274a9f871900321d13d4b32e6eb8924f64c7421",
     ),
     "numpy": (
         "4710f2d1f258db1070529b3cb76ced24fcc09ef25f1ab794b8e0a6838d019712",
-        "4f98d85206469e55cd594d49ab2718d1f50af9283cd6a756d313aef608c8ff49",
+        "e981451be800a0fde31572ca6042a3708e9e1f415878814e66c190c737454b26",
     ),
 }
 
