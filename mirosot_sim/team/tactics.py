@@ -14,6 +14,7 @@ import numpy as np
 
 from mirosot_sim.config.schema import GRAVITY
 from mirosot_sim.pitch import Pitch
+from mirosot_sim.team.keeper import beside, guard_y, push_along_line, push_limit
 from mirosot_sim.team.roles import Role
 from mirosot_sim.team.striking import FIELD_MARGIN
 from planners import StrikeConfig, strike_goal
@@ -146,7 +147,12 @@ class Tactics:
         self.decel = ball_rolling_resistance * GRAVITY
         self.top_speed = top_speed
         self.strike_speed = 0.8 * top_speed  # m/s through the ball
-        self.keeper_line = pitch.half_length - 0.06  # |x| the keeper guards on
+        # |x| the keeper guards on: at the goal line, as near the end wall as a robot can
+        # turn (its half-diagonal: nearer, by the posts, it wedges its corner on the wall
+        # and stalls); 0.06 m short of it before, and a ball fitted behind it (team.keeper)
+        self.keeper_line = pitch.half_length - self.strike.wall_clearance
+        half_size = self.strike.contact_distance - ball_radius
+        self.keeper_push_limit = push_limit(self.keeper_line, half_size, pitch, ball_radius)
         self.wall_zone = robot_radius + 0.03  # a ball this close to a wall is "on" it
 
     def targets(self, roles: list[Role], robots, ball, side: int):
@@ -175,13 +181,7 @@ class Tactics:
         goals, arrive, run_in = [], [], []
         for i, role in enumerate(roles):
             if role == keeper:
-                pose, speed, aim = self._keeper(ball, side)
-                length = 0.0
-                # a ball lying at the goal line, beside or behind the keeper's line, cannot
-                # be got behind: it is pushed along the line, out towards the nearer corner
-                deep = side * bx > p.half_length - FIELD_MARGIN - self.strike.contact_distance
-                if aim is not None and deep:
-                    aim = (bx, by + math.copysign(1.0, by))
+                pose, speed, length, aim = self._keeper(ball, side, rows[i][1])
                 if aim is not None:  # clearing the ball: a strike, from within its area
                     strike, k, v = self._strike(rows[i], ball, aim)
                     if self._in_penalty_area(strike[0], strike[1], side):
@@ -266,25 +266,29 @@ class Tactics:
         x, y = clamp_to_pitch(float(goal[0]), float(goal[1]), self.pitch, FIELD_MARGIN)
         return (x, y, float(goal[2])), length, speed
 
-    def _keeper(self, ball: tuple, side: int):
-        """(pose, arrival speed, aim): the keeper's spot on its line and, when a slow ball
-        lies in its penalty area, the point to clear it towards (else None)."""
+    def _keeper(self, ball: tuple, side: int, keeper_y: float):
+        """(pose, arrival speed, run-in, aim) of the keeper (at y ``keeper_y``): its spot on
+        its line; when a slow ball lies in its penalty area, the point to clear it towards
+        (else None); a slow ball beside it at the goal line is pushed along the line
+        instead (see :mod:`mirosot_sim.team.keeper`)."""
         p = self.pitch
         bx, by, vx, vy = ball
-        g = p.goal_half_width - 0.03
-        line = side * self.keeper_line
-        if vx * side > 0.05:  # coming our way: where it crosses the keeper's line
-            y = by + vy * max((line - bx) / vx, 0.0)
-        else:
-            y = by * 0.6
-        y = min(max(y, -g), g)
+        line, contact = self.keeper_line, self.strike.contact_distance
+        y = guard_y(ball, keeper_y, side, line, contact, p.goal_half_width - 0.03)
+        guard = (side * line, y, math.pi / 2)
         in_box = bx * side > p.half_length - p.penalty_area_depth and abs(by) < (
             p.penalty_area_half_width
         )
-        if in_box and abs(bx) < p.half_length and math.hypot(vx, vy) < 0.3:  # clear it out
-            th = math.atan2(-0.5 * by, -side)
-            return (line, y, math.pi / 2), 0.0, (bx + math.cos(th), by + math.sin(th))
-        return (line, y, math.pi / 2), 0.0, None
+        if not (in_box and abs(bx) < p.half_length and math.hypot(vx, vy) < 0.3):
+            return guard, 0.0, 0.0, None
+        # a ball beside the keeper cannot be got behind (the contact pose would lie in the
+        # goal): it is pushed along the line
+        if beside(bx, side, line, contact):
+            limit = self.keeper_push_limit
+            pose, speed, length = push_along_line(bx, by, keeper_y, side, line, contact, limit)
+            return pose, speed, length, None
+        th = math.atan2(-0.5 * by, -side)  # clear it out, away from the goal
+        return guard, 0.0, 0.0, (bx + math.cos(th), by + math.sin(th))
 
     def _in_penalty_area(self, x: float, y: float, side: int) -> bool:
         """Whether (x, y) lies in the rectangle of the own penalty area (on the pitch)."""

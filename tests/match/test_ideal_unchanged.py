@@ -2,7 +2,8 @@
 presets plays (digests of every frame's state made with that code: the world's with commit
 f27d6ae, the match's with main's 54a8ac4, re-made after the strike's longer run-in
 (merge of branch strike onto 53b78c5) with the camera, estimator, radio and drive model made to
-raise: none of them runs under the ideal preset).
+raise: none of them runs under the ideal preset; the match's re-made again for the keeper
+on its goal line, mirosot_sim.team.keeper, branch keep).
 
 A change that is meant to alter play (team play, physics) changes these digests too:
 re-make them with ``python tests/match/test_ideal_unchanged.py`` on the code whose play
@@ -25,11 +26,11 @@ from mirosot_sim.state import TEAMS
 DIGESTS = {
     "compiled": (
         "2f5926071e3e7a475fa85992a63019f17e15b0ecd4e0f8ae8702e86e9160e25f",
-        "b98396075d0b2ed290edb8c0e682bb4fab37815ff9b3d65a21c905352af7c80a",
+        "14e4a55db1307880c99f90f89967d747aa90c2fc6d83d0d61955d0b7bec185e0",
     ),
     "numpy": (
         "4710f2d1f258db1070529b3cb76ced24fcc09ef25f1ab794b8e0a6838d019712",
-        "4f98d85206469e55cd594d49ab2718d1f50af9283cd6a756d313aef608c8ff49",
+        "43bc6a79e4807c2d8150b9a554aedee94a95362504a8f42406898babffae8116",
     ),
 }
 

@@ -77,7 +77,10 @@ def test_targets_stay_on_the_pitch_and_out_of_the_own_goal_area(world, tactics, 
         assert not p.in_goal_area(field, side).any()
         keeper_x = goals[0, 0]
         if keeper_x * side > p.half_length - p.penalty_area_depth - 0.01:
-            assert abs(goals[0, 1]) <= p.goal_half_width or arrive[0] > 0
+            # the mouth's width, or beside it, stood between the mouth and a ball at the line
+            at_line = ball[0] * side > tactics.keeper_line - tactics.strike.contact_distance
+            by_ball = at_line and abs(goals[0, 1]) < abs(ball[1])
+            assert abs(goals[0, 1]) <= p.goal_half_width or arrive[0] > 0 or by_ball
         # the striker strikes (a run-in, driving on), or waits on its goal area's front
         # line where the strike would take it into the area
         front = p.half_length - p.goal_area_depth - tactics.margin
