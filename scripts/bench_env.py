@@ -18,13 +18,18 @@ Each figure is the fastest of ``--repeat`` runs (the machines are shared).
 from __future__ import annotations
 
 import argparse
+import os
+import sys
 import time
 
 import gymnasium as gym
 import numpy as np
 
-import mirosot_sim  # noqa: F401  (registers the ids)
-from planners import accel
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)  # this checkout's code, not whatever the venv has installed
+
+import mirosot_sim  # noqa: E402, F401  (registers the ids)
+from planners import accel  # noqa: E402
 
 RSOCCER = {"MiroSot/Match3v3-v0": (360, 9.0), "MiroSot/Match5v5-v0": (210, 5.2)}
 GOAL_RTF = {"MiroSot/Match3v3-v0": 90.0, "MiroSot/Match5v5-v0": 52.0}

@@ -28,14 +28,19 @@ robots' spread).
 from __future__ import annotations
 
 import argparse
+import os
+import sys
 import time
 
 import numpy as np
 
-from mirosot_sim.config import LeagueConfig, load_league, with_preset
-from mirosot_sim.match import Match, MatchResult
-from mirosot_sim.physics import World
-from planners import accel
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)  # this checkout's code, not whatever the venv has installed
+
+from mirosot_sim.config import LeagueConfig, load_league, with_preset  # noqa: E402
+from mirosot_sim.match import Match, MatchResult  # noqa: E402
+from mirosot_sim.physics import World  # noqa: E402
+from planners import accel  # noqa: E402
 
 TEAMS = ("blue", "yellow")
 PER = 600.0  # s: rates are per 10 minutes of play

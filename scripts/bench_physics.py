@@ -11,12 +11,17 @@ state reads: the ratio says what the wheel-force drive costs on top of pymunk it
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
+import sys
 import time
 
 import numpy as np
 
-from mirosot_sim import World
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)  # this checkout's code, not whatever the venv has installed
+
+from mirosot_sim import World  # noqa: E402
 
 
 def commands(world: World, rng: np.random.Generator, frames: int) -> list[np.ndarray]:

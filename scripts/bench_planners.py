@@ -11,12 +11,17 @@ on). Goals: single Bézier replan < 100 µs; 10 robots batched < 300 µs per fra
 from __future__ import annotations
 
 import argparse
+import os
+import sys
 import time
 
 import numpy as np
 
-from planners import WheelSpeedController, accel, get_planner, list_planners, plan_together
-from planners.scenes import random_scene
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)  # this checkout's code, not whatever the venv has installed
+
+from planners import WheelSpeedController, accel, get_planner, list_planners, plan_together  # noqa: E402
+from planners.scenes import random_scene  # noqa: E402
 
 
 def scenes(rng, n, robots=10, k=9):

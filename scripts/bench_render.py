@@ -11,12 +11,17 @@ pixels out, so the ratio says what drawing the robots, plans and scoreboard cost
 from __future__ import annotations
 
 import argparse
+import os
+import sys
 import time
 
-from mirosot_sim.frame import Frame
-from mirosot_sim.match import Match
-from mirosot_sim.render import Renderer
-from mirosot_sim.render.renderer import rgb_array
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)  # this checkout's code, not whatever the venv has installed
+
+from mirosot_sim.frame import Frame  # noqa: E402
+from mirosot_sim.match import Match  # noqa: E402
+from mirosot_sim.render import Renderer  # noqa: E402
+from mirosot_sim.render.renderer import rgb_array  # noqa: E402
 
 
 def rate(draw, frames: list, n: int) -> float:

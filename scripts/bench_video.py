@@ -16,16 +16,20 @@ from __future__ import annotations
 import argparse
 import os
 import resource
+import sys
 import tempfile
 import time
 from dataclasses import replace
 from pathlib import Path
 
-from mirosot_sim.match import Match
-from mirosot_sim.render import Renderer
-from mirosot_sim.render.video import PRESET
-from mirosot_sim.replay import load
-from mirosot_sim.replay.video import render_video, video_rows
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)  # this checkout's code, not whatever the venv has installed
+
+from mirosot_sim.match import Match  # noqa: E402
+from mirosot_sim.render import Renderer  # noqa: E402
+from mirosot_sim.render.video import PRESET  # noqa: E402
+from mirosot_sim.replay import load  # noqa: E402
+from mirosot_sim.replay.video import render_video, video_rows  # noqa: E402
 
 
 def cpu() -> tuple[float, float]:
