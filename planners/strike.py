@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cache
 
 import numpy as np
 
@@ -197,16 +198,12 @@ def strike_goal(start, ball, aim, cfg: StrikeConfig | None = None):
     return np.array([x, y, phi]), run_in, speed
 
 
-_KERNEL = []
-
-
+@cache
 def _kernel():
     """The compiled module, imported on first use (it imports numba)."""
-    if not _KERNEL:
-        from . import strike_kernel
+    from . import strike_kernel
 
-        _KERNEL.append(strike_kernel)
-    return _KERNEL[0]
+    return strike_kernel
 
 
 def strike_pose(start, ball, aim, cfg: StrikeConfig | None = None):

@@ -8,7 +8,7 @@ cost would be most of a frame's budget.
 from __future__ import annotations
 
 import math
-from functools import lru_cache
+from functools import cache, lru_cache
 
 import numpy as np
 
@@ -76,8 +76,8 @@ def strike_aim(x: float, y: float, attack: int, pitch: Pitch, strike: StrikeConf
     strike fits the pitch, else a metre along :func:`strike_direction`. Compiled
     (``aim_kernel``) where :func:`planners.accel.enabled`."""
     if accel.enabled():
-        ap = _aim_params(pitch, strike)  # first: it imports the kernel
-        return _KERNEL[0].strike_aim(float(x), float(y), float(attack), ap)
+        ap = _aim_params(pitch, strike)
+        return _aim_kernel().strike_aim(float(x), float(y), float(attack), ap)
     th, at_goal = _direction(x, y, attack, pitch, strike)
     if at_goal:
         g = 0.6 * pitch.goal_half_width
@@ -95,7 +95,14 @@ FACE_OFFSET = 0.03
 
 
 _AIM_PARAMS: dict[tuple[int, int], tuple] = {}
-_KERNEL: list = []  # aim_kernel, imported by the first _aim_params (it imports numba)
+
+
+@cache
+def _aim_kernel():
+    """The compiled aim, imported on first use (it imports numba)."""
+    from mirosot_sim.team import aim_kernel
+
+    return aim_kernel
 
 
 def _aim_params(pitch: Pitch, strike: StrikeConfig):
@@ -105,10 +112,7 @@ def _aim_params(pitch: Pitch, strike: StrikeConfig):
     entry = _AIM_PARAMS.get(key)
     if entry is not None and entry[0] is pitch and entry[1] is strike:
         return entry[2]
-    from mirosot_sim.team import aim_kernel
-
-    _KERNEL[:] = [aim_kernel]
-    ap = aim_kernel.aim_params(
+    ap = _aim_kernel().aim_params(
         pitch, _limits(pitch), strike.contact_distance, strike.run_in, FACE_OFFSET, STEPS
     )
     if len(_AIM_PARAMS) > 64:
@@ -141,7 +145,7 @@ def strike_direction(x: float, y: float, attack: int, pitch: Pitch, strike: Stri
     the attacked goal, a robot cannot get behind a ball pinned to the wall)."""
     if accel.enabled():
         ap = _aim_params(pitch, strike)
-        return _KERNEL[0].direction(float(x), float(y), float(attack), ap)[0]
+        return _aim_kernel().direction(float(x), float(y), float(attack), ap)[0]
     return _direction(x, y, attack, pitch, strike)[0]
 
 
@@ -202,16 +206,8 @@ class Tactics:
             - pitch.penalty_arc_depth
             - self.DEFENCE_OUTSIDE
         )
-        # the compiled aim and contact pose with their parameter vectors, or None (numpy)
-        self._kernels: tuple | None = None
         if accel.enabled():  # compiled (or loaded from numba's cache) before any clock runs
-            from planners import strike_kernel
-
             strike_aim(0.9 * pitch.half_length, 0.9 * pitch.half_width, 1, pitch, self.strike)
-            strike_pose((0.0, 0.0, 0.0, 0.0), (0.5, 0.0, 0.3, 0.1), (1.0, 0.0), self.strike)
-            ap = _aim_params(pitch, self.strike)
-            cp = strike_kernel.strike_params(self.strike)
-            self._kernels = (_KERNEL[0], ap, strike_kernel, cp)
 
     def targets(self, roles: list[Role], robots, ball, side: int):
         """(n, 3) target poses [x, y, θ], (n,) arrival speeds and (n,) run-in lengths for
@@ -252,7 +248,7 @@ class Tactics:
                 continue
             speed = 0.0
             if role == striker:
-                aim = self._aim(bx, by, attack)
+                aim = strike_aim(bx, by, attack, p, self.strike)
                 pose, length, speed = self._strike(rows[i], ball, aim)
                 x, y, th = pose
                 if not (x * side > front and abs(y) < p.goal_area_half_width + m):
@@ -315,26 +311,11 @@ class Tactics:
         y = min(max(y, -reach), reach)
         return gx - side * (p.half_length - line), y
 
-    def _aim(self, bx: float, by: float, attack: int) -> tuple[float, float]:
-        """:func:`strike_aim` for this pitch and strike (the compiled one called directly:
-        the striker asks every frame)."""
-        if self._kernels is None or not accel.enabled():
-            return strike_aim(bx, by, attack, self.pitch, self.strike)
-        aim_k, ap = self._kernels[0], self._kernels[1]
-        return aim_k.strike_aim(bx, by, float(attack), ap)
-
     def _strike(self, row, ball, aim) -> tuple[tuple[float, float, float], float, float]:
         """The contact pose, run-in and speed to strike ``ball`` towards ``aim``."""
         x, y, th, vx, vy = float(row[0]), float(row[1]), float(row[2]), row[3], row[4]
         v = vx * math.cos(th) + vy * math.sin(th)
-        if self._kernels is None or not accel.enabled():
-            gx, gy, phi, length, speed = strike_pose((x, y, th, v), ball, aim, self.strike)
-        else:  # strike_pose's compiled branch, called directly (every frame, twice)
-            goal_k, cp = self._kernels[2], self._kernels[3]
-            bx, by, bvx, bvy = ball[0], ball[1], ball[2], ball[3]
-            ax, ay = float(aim[0]), float(aim[1])
-            gx, gy, phi, speed = goal_k.strike_goal(x, y, th, bx, by, bvx, bvy, ax, ay, cp)
-            length = self.strike.run_in
+        gx, gy, phi, length, speed = strike_pose((x, y, th, v), ball, aim, self.strike)
         # the contact pose of a ball at a wall may lie in it: the nearest place the robot
         # can be (as near the wall as its planner lets it)
         x, y = clamp_xy(gx, gy, *self._clamp_field)
