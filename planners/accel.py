@@ -10,6 +10,7 @@ numpy even where numba is installed. A leaf module: it imports nothing of the pa
 from __future__ import annotations
 
 import contextlib
+import hashlib
 import os
 
 _enabled: bool | None = None
@@ -56,3 +57,41 @@ def forced(on: bool):
         yield
     finally:
         _enabled = was
+
+
+def guard_cache(module_file: str, *depends_on: str) -> None:
+    """Drop the numba cache of the kernel module ``module_file`` when a file it depends on
+    has changed since the cache was written.
+
+    numba stamps a cached kernel with its own module's source file only: a constant it
+    imports, or a compiled function of another module it calls, is frozen into the
+    machine code, and a change there would run stale until the cache went. Call this at
+    the top of a kernel module, before any of its kernels is called, with the files it
+    depends on. The cache in the module's ``__pycache__`` is what it drops (numba's
+    first choice; a read-only install falls back to a user cache this cannot see).
+    """
+    folder = os.path.join(os.path.dirname(os.path.abspath(module_file)), "__pycache__")
+    stem = os.path.splitext(os.path.basename(module_file))[0]
+    digest = hashlib.sha256()
+    for path in depends_on:
+        with open(path, "rb") as f:
+            digest.update(f.read())
+    stamp, marker = digest.hexdigest(), os.path.join(folder, f"{stem}.depends")
+    try:
+        with open(marker) as f:
+            if f.read() == stamp:
+                return
+    except OSError:
+        pass
+    try:
+        os.makedirs(folder, exist_ok=True)
+        for name in os.listdir(folder):
+            if name.startswith(stem + ".") and name.endswith((".nbi", ".nbc")):
+                with contextlib.suppress(FileNotFoundError):  # another process got there
+                    os.remove(os.path.join(folder, name))
+        tmp = f"{marker}.{os.getpid()}.tmp"
+        with open(tmp, "w") as f:
+            f.write(stamp)
+        os.replace(tmp, marker)
+    except OSError:  # no cache folder yet (nothing to drop) or not writable
+        pass

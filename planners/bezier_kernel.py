@@ -15,6 +15,7 @@ from functools import lru_cache
 import numba
 import numpy as np
 
+from . import accel, approach, clearance, tuning
 from .approach import (
     BLOCKED_CONE,
     CORNER_STEP,
@@ -32,6 +33,10 @@ from .clearance import FAR, NEAR_SLACK, NEAR_SLACK_BLOCKED
 from .field import keep_out_box
 from .path import PathBatch
 from .tuning import MIN_PUSH_WEIGHT, OVERSHOOT, STEP_LIMIT
+
+# the constants above are frozen into the cached machine code: a change to them must
+# drop the cache (see accel.guard_cache)
+accel.guard_cache(__file__, approach.__file__, clearance.__file__, tuning.__file__)
 
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
 

@@ -16,7 +16,14 @@ from mirosot_sim.team.restarts import hold
 from mirosot_sim.team.roles import Role, RoleKeeper, time_to_ball
 from mirosot_sim.team.striking import FIELD_MARGIN
 from mirosot_sim.team.tactics import Tactics
-from planners import StrikeConfig, WheelSpeedController, get_planner, list_planners, plan_together
+from planners import (
+    StrikeConfig,
+    WheelSpeedController,
+    accel,
+    get_planner,
+    list_planners,
+    plan_together,
+)
 from planners.base import Request
 
 
@@ -118,14 +125,20 @@ class Team:
         self.turn_rate = 2 * robot.max_speed / robot.axle_length
         self.clock = PlannerClock()
         self.last: TeamPlan | None = None
-        self._flipped = [False] * n  # whether each robot's standing target is turned round
         self.game: GameState | None = None
-        self._stalled = [0] * n  # frames each robot has been blocked short of its target
-        self._backing = [0] * n  # frames left of backing off
-        self._back_to: dict[int, tuple[float, float, float]] = {}  # where each backs off to
+        # what a team remembers from frame to frame, as arrays both the Python and the
+        # compiled preparation read and write: per robot its role, the frames it has been
+        # blocked short of its target, the frames left of backing off, whether its
+        # standing target is turned round; and where each backs off to
+        self._state = np.zeros((4, n), dtype=np.int64)
+        self._state[0] = self.roles.roles
+        self._back_to = np.zeros((n, 3))
         self._pitch = pitch
         self._other_rows: dict[int, np.ndarray] = {}
         self._orders: dict[tuple, np.ndarray] = {}  # obstacle orders for contested balls
+        self._kernel = None  # the compiled preparation (prepare_kernel) and its numbers
+        if accel.enabled() and n > 0:
+            self._kernel = _compiled_preparation(self)
 
     # a robot blocked this long backs off for a moment, as a team's own software would,
     # rather than pushing until the referee has to separate it
@@ -136,7 +149,8 @@ class Team:
     def _unjam(self, rows: list, goals: list, arrive: list, run_in: list):
         """Send robots that are blocked short of their targets backwards, away from whatever
         blocks them (in place on the rows of ``goals``, ``arrive`` and ``run_in``)."""
-        backing, stalled, limit = self._backing, self._stalled, self.STALL_FRAMES
+        state, back_to, limit = self._state, self._back_to, self.STALL_FRAMES
+        stalled, backing = state[1].tolist(), state[2].tolist()
         for i, row in enumerate(rows):
             if backing[i] == 0:
                 x, y, th = row[0], row[1], row[2]
@@ -156,11 +170,12 @@ class Team:
                 m = self.robot.radius + 0.01
                 bx = min(max(bx, -self._pitch.half_length + m), self._pitch.half_length - m)
                 by = min(max(by, -self._pitch.half_width + m), self._pitch.half_width - m)
-                self._back_to[i] = (bx, by, th)
+                back_to[i] = (bx, by, th)
             backing[i] -= 1
-            goals[i] = self._back_to[i]
+            goals[i] = tuple(back_to[i].tolist())
             arrive[i] = 0.0
             run_in[i] = 0.0
+        state[1], state[2] = stalled, backing
 
     # a standing target's heading is turned to the way of arrival beyond this cosine
     # (hysteresis either side of square to it) and farther than this (m)
@@ -171,7 +186,11 @@ class Team:
         end on either face (the controller aligns either). Point it the way the robot
         arrives, so that its path does not curl round to come in the other way (in
         place on the rows of ``goals``)."""
-        flipped, near, axis = self._flipped, self.AXIS_NEAR, self.AXIS_COS
+        flipped, near, axis = (
+            [bool(f) for f in self._state[3].tolist()],
+            self.AXIS_NEAR,
+            self.AXIS_COS,
+        )
         for i, row in enumerate(rows):
             if arrive[i] > 0.0 or run_in[i] > 0.0:
                 flipped[i] = False  # a strike: the heading is the hitting angle
@@ -188,6 +207,7 @@ class Team:
                     flipped[i] = False
             if flipped[i]:
                 goals[i] = (gx, gy, math.remainder(th + math.pi, 2.0 * math.pi))
+        self._state[3] = flipped
 
     # an opponent this close (m, centres) to the ball contests it
     CONTEST = 0.10
@@ -276,6 +296,10 @@ class Team:
             )
             self.last = plan
             return plan
+        if self._kernel is not None and accel.enabled():
+            plan = self._prepare_compiled(own, others, ball, side, targets, game)
+            self.last = plan
+            return plan
         # plain floats and lists up to the requests: a team has a handful of robots
         rows = own.tolist()
         b = tuple(ball.tolist())
@@ -283,6 +307,7 @@ class Team:
         hl = self.tactics.pitch.half_length
         depth = [hl - side * r[0] for r in rows]
         roles = self.roles.assign(cost, depth)
+        self._state[0] = roles
         goals, arrive, run_in = self.tactics.target_rows(roles, rows, b, side)
         hold(
             game, self.name, side, roles, goals, arrive, run_in,
@@ -309,7 +334,60 @@ class Team:
         # kick); the keeper may go in
         keeper = Role.GOALKEEPER  # looked up once (an enum member lookup is not free)
         keep = np.array([0 if r == keeper or n == 1 else side for r in roles], np.intp)
-        faces = self._faces
+        requests = self._requests(starts, goals, obstacles, run_in, keep, touch)
+        plan = TeamPlan(
+            roles=roles,
+            goals=goals,
+            starts=starts,
+            arrive=arrive,
+            run_in=run_in,
+            omega=own[:, 5].copy(),
+            requests=requests,
+        )
+        self.last = plan
+        return plan
+
+    def _prepare_compiled(self, own, others, ball, side, targets, game) -> TeamPlan:
+        """:meth:`prepare` in one compiled call (``prepare_kernel``), from the roles to
+        the obstacles; the same arithmetic, to rounding."""
+        kernel, tp, games = self._kernel
+        gv = games.get(id(game)) if game is not None else _PLAY
+        if gv is None or gv[0] is not game:
+            gv = (game, kernel.game_vector(game, self.name))
+            if len(games) > 8:
+                games.clear()
+            games[id(game)] = gv  # the state kept alive with it: its id is not reused
+        if targets is None:
+            idx, poses = _NO_IDX, _NO_POSES
+        else:
+            idx, poses = targets
+            idx = np.asarray(idx, dtype=np.intp)
+            poses = np.asarray(poses, dtype=np.float64).reshape(len(idx), 4)
+            if len(idx) and (idx.min() < -self.n or idx.max() >= self.n):  # numba won't check
+                raise IndexError(f"team {self.name}: robot indices {idx} for {self.n} robots")
+            idx = idx % self.n
+        rk = self.roles
+        striker = -1 if rk.striker is None else rk.striker
+        goals, arrive, run_in, starts, obstacles, touch, keep, striker = kernel.prepare(
+            own, others, ball, float(side), tp, gv[1], self._state, self._back_to,
+            striker, idx, poses,
+        )  # fmt: skip
+        rk.striker = None if striker < 0 else striker
+        rk.roles = roles = [_ROLES[c] for c in self._state[0].tolist()]
+        requests = self._requests(starts, goals, obstacles, run_in, keep, touch)
+        return TeamPlan(
+            roles=roles,
+            goals=goals,
+            starts=starts,
+            arrive=arrive,
+            run_in=run_in,
+            omega=own[:, 5].copy(),
+            requests=requests,
+        )
+
+    def _requests(self, starts, goals, obstacles, run_in, keep, touch) -> list:
+        """(planner, robot indices or None for all, Request) for each planner group."""
+        n, faces = self.n, self._faces
         requests = []
         for planner, idx in self._groups.values():
             # the team's own arrays are well formed: no validation on the way
@@ -327,17 +405,7 @@ class Team:
                     touch[idx],
                 )
                 requests.append((planner, idx, req))
-        plan = TeamPlan(
-            roles=roles,
-            goals=goals,
-            starts=starts,
-            arrive=arrive,
-            run_in=run_in,
-            omega=own[:, 5].copy(),
-            requests=requests,
-        )
-        self.last = plan
-        return plan
+        return requests
 
     def plan(self, own: np.ndarray, others: np.ndarray, ball: np.ndarray, side: int) -> TeamPlan:
         """:meth:`prepare`, then every robot's path (see :func:`plan_teams`)."""
@@ -352,6 +420,32 @@ class Team:
         if self.n == 0:
             return np.zeros((0, 2))
         return drive(self.controller, [self.plan(own, others, ball, side)], dt)[0]
+
+
+_ROLES = tuple(Role)  # by value
+_PLAY = (None, None)  # replaced by the play vector on first use
+_NO_IDX = np.zeros(0, dtype=np.intp)
+_NO_POSES = np.zeros((0, 4))
+
+
+def _compiled_preparation(team: Team) -> tuple:
+    """(prepare_kernel, the team's numbers, a cache of game-state vectors), the kernel
+    called once so that it is compiled (or loaded from numba's cache) before any clock
+    runs."""
+    from mirosot_sim.team import prepare_kernel as kernel
+
+    global _PLAY
+    if _PLAY[1] is None:
+        _PLAY = (None, kernel.game_vector(None, "blue"))
+    tp = kernel.team_params(team)
+    n = team.n
+    rows = np.zeros((n, 6))
+    rows[:, 0] = np.linspace(-0.5, 0.5, n)
+    kernel.prepare(
+        rows, rows.copy(), np.zeros(4), -1.0, tp, _PLAY[1], team._state.copy(),
+        team._back_to.copy(), -1, _NO_IDX, _NO_POSES,
+    )  # fmt: skip
+    return kernel, tp, {}
 
 
 def _within(dx: float, dy: float, r: float) -> bool:
