@@ -7,6 +7,8 @@ own cffi handles; where those are missing it falls back to the public ``pymunk.b
 
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 import pymunk
 import pymunk.batch as pb
@@ -92,3 +94,65 @@ def read_layout(fields: pb.BodyFields) -> tuple[dict[pb.BodyFields, int], int]:
             columns[f] = at
             at += width
     return columns, at
+
+
+# what Space.step does besides stepping, when there is any of it
+PENDING = ("_bodies_to_check", "_add_later", "_remove_later", "_post_step_callbacks")
+
+
+class SpaceStepper:
+    """``space.step`` without its per-call Python bookkeeping, for a space stepped many
+    times a frame (~2 µs a step of a ~6 µs step).
+
+    pymunk's ``Space.step`` checks new bodies' masses, locks the space, calls chipmunk,
+    then adds, removes and calls back what the step's callbacks deferred. A run of steps
+    goes straight to chipmunk only when nothing is pending (no new bodies to check,
+    nothing deferred, no post-step callbacks) and pymunk's handles are there; the space
+    stays locked over the run, as it is over one step, and :meth:`end` does what a
+    callback deferred meanwhile, as ``Space.step`` would have after its step.
+    """
+
+    def __init__(self, space: pymunk.Space, fast: bool = True) -> None:
+        self.space = space
+        self._run = False
+        self.step = None  # the C step, (cpSpace *, dt), when the handles are there
+        if fast and not getattr(space, "threaded", False):
+            try:
+                from pymunk._chipmunk_cffi import lib
+
+                self._cspace = space._space
+                for name in PENDING + ("_removed_shapes", "_locked"):
+                    getattr(space, name)  # the attributes this relies on
+                self.step = lib.cpSpaceStep
+            except (ImportError, AttributeError):
+                self.step = None
+
+    def _pending(self) -> bool:
+        s = self.space
+        return bool(s._bodies_to_check or s._add_later or s._remove_later or s._post_step_callbacks)
+
+    def begin(self):
+        """The step function, called with dt (s), for a run of steps; :meth:`end` after."""
+        if self.step is None or self._pending():
+            self._run = False
+            return self.space.step
+        self.space._locked = True
+        self._run = True
+        return partial(self.step, self._cspace)
+
+    def end(self) -> None:
+        """After a run begun by :meth:`begin`: unlock, and do what was deferred."""
+        if not self._run:
+            return
+        self._run = False
+        s = self.space
+        s._locked = False
+        s._removed_shapes.clear()
+        if s._add_later or s._remove_later or s._post_step_callbacks:
+            s.add(*s._add_later)
+            s._add_later.clear()
+            while s._remove_later:
+                s.remove(s._remove_later.popitem()[0])
+            for callback in list(s._post_step_callbacks.values()):
+                callback(s)
+            s._post_step_callbacks.clear()

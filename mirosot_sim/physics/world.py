@@ -16,7 +16,7 @@ import pymunk.batch as pb
 from mirosot_sim.config import GRAVITY, LeagueConfig, load_league
 from mirosot_sim.formation import formation_poses
 from mirosot_sim.physics import contacts as contact_log
-from mirosot_sim.physics.batch import BodyIO, read_layout
+from mirosot_sim.physics.batch import BodyIO, SpaceStepper, read_layout
 from mirosot_sim.physics.drive import (
     RobotSpec,
     loaded_substep,
@@ -228,6 +228,7 @@ class World:
             self._per_wheel = np.ascontiguousarray(np.stack([ws.radius, ws.gain, ws.top]))
         else:
             self._io = BodyIO(self.space, _STATE_FIELDS, pb.BodyFields.VELOCITY, self._vel)
+        self._stepper = SpaceStepper(self.space)  # the substeps straight to chipmunk
         cols, stride = self._io.columns, self._io.stride
         self._snap = self._io.view.reshape(nb, stride)  # every read refills it
         F = pb.BodyFields
@@ -454,7 +455,7 @@ class World:
         write buffer (the motors advanced from the wheels' rolling speeds), one batched
         write, the step, one batched read; the rolling wheels read their contact speed at
         the end."""
-        space_step, read, write, dt = self.space.step, self._io.read, self._io.write, self.dt
+        read, write, dt = self._io.read, self._io.write, self.dt
         snap, out, wheel, cmd, ws = self._snap, self._out, self._wheel, self._cmd, self.wheels
         cols, wc, half = self._cols4(), self._out_cols, self.robot.axle_length / 2
         gain, limit = self._gain, self._limit
@@ -464,20 +465,28 @@ class World:
 
             fill, kcols, per_wheel = kernels.loaded_substep, self._kcols, self._per_wheel
             params = np.array([dt, half, gain, limit])
+            space_step = self._stepper.begin()
+            try:
+                for j in range(k):
+                    fill(snap, kcols, params, wheel, cmd, per_wheel, out)
+                    write()
+                    log.t = t0 + j * dt
+                    space_step(dt)
+                    read()
+            finally:
+                self._stepper.end()
+            kernels.rolling_wheels(snap, *cols, half, wheel, ws.radius, ws.rolls, self._reading)
+            return
+        space_step = self._stepper.begin()
+        try:
             for j in range(k):
-                fill(snap, kcols, params, wheel, cmd, per_wheel, out)
+                loaded_substep(snap, cols, wc, dt, half, wheel, cmd, gain, limit, ws, out)
                 write()
                 log.t = t0 + j * dt
                 space_step(dt)
                 read()
-            kernels.rolling_wheels(snap, *cols, half, wheel, ws.radius, ws.rolls, self._reading)
-            return
-        for j in range(k):
-            loaded_substep(snap, cols, wc, dt, half, wheel, cmd, gain, limit, ws, out)
-            write()
-            log.t = t0 + j * dt
-            space_step(dt)
-            read()
+        finally:
+            self._stepper.end()
         rolling_wheels(snap, cols, half, wheel, ws, self._reading)
 
     def _substeps_compiled(self, k: int) -> None:
@@ -488,20 +497,24 @@ class World:
         kernels.motor_rims(
             self._wheel, self._cmd, self._gain, self._limit, self.robot.wheel_radius, rims
         )
-        space_step, read, write, dt = self.space.step, self._io.read, self._io.write, self.dt
+        read, write, dt = self._io.read, self._io.write, self.dt
         fill, snap, vel = kernels.substep_velocities, self._snap, self._vel
         ca, co, cv = self._col_angle, self._col_omega, self._col_vel
         log, t0 = self._log, self.frame * self.control_dt
-        for j in range(k):
-            fill(snap, ca, co, cv, dt, rims[j], vel)
-            write()
-            log.t = t0 + j * dt
-            space_step(dt)
-            read()
+        space_step = self._stepper.begin()
+        try:
+            for j in range(k):
+                fill(snap, ca, co, cv, dt, rims[j], vel)
+                write()
+                log.t = t0 + j * dt
+                space_step(dt)
+                read()
+        finally:
+            self._stepper.end()
 
     def _substeps_numpy(self, k: int) -> None:
         n, dt, io = self.n_robots, self.dt, self._io
-        space_step, read, write = self.space.step, io.read, io.write
+        read, write = io.read, io.write
         vel, fvel = self._vel, self._floor_vel
         # the motors over the whole frame at once: the set-points hold for the frame
         wheels = motor_frame(self._wheel, self._cmd, self._gain, self._limit, k)
@@ -518,6 +531,7 @@ class World:
         heading = np.zeros(n)
         mul, add = np.multiply, np.add
         log, t0 = self._log, self.frame * self.control_dt
+        space_step = self._stepper.begin()
         for j in range(k):
             log.t = t0 + j * dt
             # the heading at the end of the substep: the solved velocity then lies along the
@@ -531,6 +545,7 @@ class World:
             write()
             space_step(dt)
             read()
+        self._stepper.end()
         self._wheel[...] = wheels[-1]
 
     def set_score(self, score: dict[str, int]) -> None:
