@@ -17,6 +17,11 @@ impulses (N·s), the share of planned paths that were not clear, and the field r
 seconds in their own goal area. With several seeds, each match is printed and then the
 mean rates over them.
 
+Last, the team preparation (roles to planning requests, ``prepare_kernel``) against its
+Python reference in the same run: a minute of the first seed's frames recorded, then
+replayed on fresh teams compiled and in Python (the reference throughout: the aim and the
+contact pose in Python too).
+
     python scripts/bench_match.py [--league middle] [--blue bezier_like] [--yellow bezier]
                                   [--seconds 600] [--seed 1 | --seeds 1,2,3,4,5]
                                   [--preset ideal|real]
@@ -28,6 +33,7 @@ robots' spread).
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 import time
@@ -131,6 +137,41 @@ def play(args: argparse.Namespace, league: LeagueConfig, seed: int) -> dict[str,
     return r
 
 
+def preparation(args: argparse.Namespace, league: LeagueConfig, seed: int) -> None:
+    """The team preparation compiled against its Python reference, in the same run: one
+    minute of the match's inputs recorded, then replayed on fresh teams both ways."""
+    frames = []
+    match = Match.from_config(league, blue=args.blue, yellow=args.yellow, seed=seed)
+    for team in match.teams.values():
+        spy = team.prepare
+
+        def record(own, others, ball, side, targets=None, *, game=None, team=team, spy=spy):
+            frames.append((team.name, own.copy(), others.copy(), ball.copy(), side, game))
+            return spy(own, others, ball, side, targets, game=game)
+
+        team.prepare = record
+    match.run(seconds=60.0)
+
+    def replay(on: bool) -> float:
+        best = math.inf
+        for _ in range(3):  # the fastest of three: the machine is shared
+            with accel.forced(on):
+                teams = Match.from_config(
+                    league, blue=args.blue, yellow=args.yellow, seed=seed
+                ).teams
+                t0 = time.perf_counter()
+                for name, own, others, ball, side, game in frames:
+                    teams[name].prepare(own, others, ball, side, game=game)
+                best = min(best, time.perf_counter() - t0)
+        return 1e6 * best / (len(frames) / 2)
+
+    fast, ref = replay(True), replay(False)
+    print(
+        f"team preparation, 60 s of seed {seed}'s frames replayed: compiled {fast:.1f} µs a "
+        f"frame (both teams), Python {ref:.1f} µs (x{ref / fast:.1f})"
+    )
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--league", default="middle")
@@ -155,6 +196,8 @@ def main() -> None:
         mean = {k: float(np.mean([r[k] for r in played])) for k in played[0]}
         print(f"mean over {len(played)} matches, seeds {','.join(map(str, seeds))}:")
         print_rates(mean, "played")
+    if accel.enabled():
+        preparation(args, league, seeds[0])
     print(f"  kernels: {accel.describe()}")
 
 
