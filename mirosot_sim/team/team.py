@@ -361,8 +361,9 @@ class Team:
             idx, poses = _NO_IDX, _NO_POSES
         else:
             idx, poses = targets
-            idx = np.asarray(idx, dtype=np.intp)
-            poses = np.asarray(poses, dtype=np.float64).reshape(len(idx), 4)
+            # fresh arrays: one compiled signature whatever the caller's flags
+            idx = np.array(idx, dtype=np.intp).reshape(-1)
+            poses = np.array(poses, dtype=np.float64).reshape(len(idx), 4)
             if len(idx) and (idx.min() < -self.n or idx.max() >= self.n):  # numba won't check
                 raise IndexError(f"team {self.name}: robot indices {idx} for {self.n} robots")
             idx = idx % self.n
@@ -441,10 +442,14 @@ def _compiled_preparation(team: Team) -> tuple:
     n = team.n
     rows = np.zeros((n, 6))
     rows[:, 0] = np.linspace(-0.5, 0.5, n)
-    kernel.prepare(
-        rows, rows.copy(), np.zeros(4), -1.0, tp, _PLAY[1], team._state.copy(),
-        team._back_to.copy(), -1, _NO_IDX, _NO_POSES,
-    )  # fmt: skip
+    for writeable in (True, False):  # a match's copies, and world snapshots (read-only)
+        own, others, ball = rows.copy(), rows.copy(), np.zeros(4)
+        for a in (own, others, ball):
+            a.flags.writeable = writeable
+        kernel.prepare(
+            own, others, ball, -1.0, tp, _PLAY[1], team._state.copy(),
+            team._back_to.copy(), -1, _NO_IDX, _NO_POSES,
+        )  # fmt: skip
     return kernel, tp, {}
 
 
