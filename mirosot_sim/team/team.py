@@ -334,16 +334,7 @@ class Team:
         # kick); the keeper may go in
         keeper = Role.GOALKEEPER  # looked up once (an enum member lookup is not free)
         keep = np.array([0 if r == keeper or n == 1 else side for r in roles], np.intp)
-        requests = self._requests(starts, goals, obstacles, run_in, keep, touch)
-        plan = TeamPlan(
-            roles=roles,
-            goals=goals,
-            starts=starts,
-            arrive=arrive,
-            run_in=run_in,
-            omega=own[:, 5].copy(),
-            requests=requests,
-        )
+        plan = self._plan(roles, goals, arrive, run_in, starts, obstacles, touch, keep, own)
         self.last = plan
         return plan
 
@@ -375,19 +366,11 @@ class Team:
         )  # fmt: skip
         rk.striker = None if striker < 0 else striker
         rk.roles = roles = [_ROLES[c] for c in self._state[0].tolist()]
-        requests = self._requests(starts, goals, obstacles, run_in, keep, touch)
-        return TeamPlan(
-            roles=roles,
-            goals=goals,
-            starts=starts,
-            arrive=arrive,
-            run_in=run_in,
-            omega=own[:, 5].copy(),
-            requests=requests,
-        )
+        return self._plan(roles, goals, arrive, run_in, starts, obstacles, touch, keep, own)
 
-    def _requests(self, starts, goals, obstacles, run_in, keep, touch) -> list:
-        """(planner, robot indices or None for all, Request) for each planner group."""
+    def _plan(self, roles, goals, arrive, run_in, starts, obstacles, touch, keep, own) -> TeamPlan:
+        """The TeamPlan of a prepared frame, with a planning request per planner group
+        (planner, robot indices or None for all, Request)."""
         n, faces = self.n, self._faces
         requests = []
         for planner, idx in self._groups.values():
@@ -406,7 +389,15 @@ class Team:
                     touch[idx],
                 )
                 requests.append((planner, idx, req))
-        return requests
+        return TeamPlan(
+            roles=roles,
+            goals=goals,
+            starts=starts,
+            arrive=arrive,
+            run_in=run_in,
+            omega=own[:, 5].copy(),
+            requests=requests,
+        )
 
     def plan(self, own: np.ndarray, others: np.ndarray, ball: np.ndarray, side: int) -> TeamPlan:
         """:meth:`prepare`, then every robot's path (see :func:`plan_teams`)."""
