@@ -108,7 +108,7 @@ class SpaceStepper:
     then adds, removes and calls back what the step's callbacks deferred. A run of steps
     goes straight to chipmunk only when nothing is pending (no new bodies to check,
     nothing deferred, no post-step callbacks) and pymunk's handles are there; the space
-    stays locked over the run, as it is over one step, and :meth:`end` does what a
+    stays locked over the run, as it is over one step, and leaving the run does what a
     callback deferred meanwhile, as ``Space.step`` would have after its step.
     """
 
@@ -131,8 +131,9 @@ class SpaceStepper:
         s = self.space
         return bool(s._bodies_to_check or s._add_later or s._remove_later or s._post_step_callbacks)
 
-    def begin(self):
-        """The step function, called with dt (s), for a run of steps; :meth:`end` after."""
+    def __enter__(self):
+        """The step function, called with dt (s), for a run of steps (``with stepper as
+        step:``)."""
         if self.step is None or self._pending():
             self._run = False
             return self.space.step
@@ -140,8 +141,8 @@ class SpaceStepper:
         self._run = True
         return partial(self.step, self._cspace)
 
-    def end(self) -> None:
-        """After a run begun by :meth:`begin`: unlock, and do what was deferred."""
+    def __exit__(self, *exc) -> None:
+        """After the run: unlock, and do what was deferred (as ``Space.step`` would)."""
         if not self._run:
             return
         self._run = False

@@ -465,28 +465,22 @@ class World:
 
             fill, kcols, per_wheel = kernels.loaded_substep, self._kcols, self._per_wheel
             params = np.array([dt, half, gain, limit])
-            space_step = self._stepper.begin()
-            try:
+            with self._stepper as space_step:
                 for j in range(k):
                     fill(snap, kcols, params, wheel, cmd, per_wheel, out)
                     write()
                     log.t = t0 + j * dt
                     space_step(dt)
                     read()
-            finally:
-                self._stepper.end()
             kernels.rolling_wheels(snap, *cols, half, wheel, ws.radius, ws.rolls, self._reading)
             return
-        space_step = self._stepper.begin()
-        try:
+        with self._stepper as space_step:
             for j in range(k):
                 loaded_substep(snap, cols, wc, dt, half, wheel, cmd, gain, limit, ws, out)
                 write()
                 log.t = t0 + j * dt
                 space_step(dt)
                 read()
-        finally:
-            self._stepper.end()
         rolling_wheels(snap, cols, half, wheel, ws, self._reading)
 
     def _substeps_compiled(self, k: int) -> None:
@@ -501,16 +495,13 @@ class World:
         fill, snap, vel = kernels.substep_velocities, self._snap, self._vel
         ca, co, cv = self._col_angle, self._col_omega, self._col_vel
         log, t0 = self._log, self.frame * self.control_dt
-        space_step = self._stepper.begin()
-        try:
+        with self._stepper as space_step:
             for j in range(k):
                 fill(snap, ca, co, cv, dt, rims[j], vel)
                 write()
                 log.t = t0 + j * dt
                 space_step(dt)
                 read()
-        finally:
-            self._stepper.end()
 
     def _substeps_numpy(self, k: int) -> None:
         n, dt, io = self.n_robots, self.dt, self._io
@@ -531,21 +522,20 @@ class World:
         heading = np.zeros(n)
         mul, add = np.multiply, np.add
         log, t0 = self._log, self.frame * self.control_dt
-        space_step = self._stepper.begin()
-        for j in range(k):
-            log.t = t0 + j * dt
-            # the heading at the end of the substep: the solved velocity then lies along the
-            # heading the body ends the step with, so eq. 12 holds exactly in a steady turn
-            mul(omega, dt, out=heading)
-            add(heading, theta, out=heading)
-            np.cos(heading, out=cos_out)
-            np.sin(heading, out=sin_out)
-            mul(rims[j], cs3, out=fvel)
-            out[...] = moving  # the batch write covers every body: keep theirs
-            write()
-            space_step(dt)
-            read()
-        self._stepper.end()
+        with self._stepper as space_step:
+            for j in range(k):
+                log.t = t0 + j * dt
+                # the heading at the end of the substep: the solved velocity then lies along the
+                # heading the body ends the step with, so eq. 12 holds exactly in a steady turn
+                mul(omega, dt, out=heading)
+                add(heading, theta, out=heading)
+                np.cos(heading, out=cos_out)
+                np.sin(heading, out=sin_out)
+                mul(rims[j], cs3, out=fvel)
+                out[...] = moving  # the batch write covers every body: keep theirs
+                write()
+                space_step(dt)
+                read()
         self._wheel[...] = wheels[-1]
 
     def set_score(self, score: dict[str, int]) -> None:

@@ -14,6 +14,9 @@ import math
 import numba
 import numpy as np
 
+from mirosot_sim.team import tactics
+from planners import accel
+
 # Indices into the vector built by ``aim_params``.
 (
     A_HL,
@@ -33,6 +36,9 @@ SQRT_HALF = math.sqrt(0.5)
 TWO_PI = 2.0 * math.pi
 
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
+
+# tactics' clamp is compiled into these kernels (see accel.guard_cache)
+accel.guard_cache(__file__, tactics.__file__)
 
 
 def aim_params(pitch, limits: tuple, contact: float, run_in: float, face_offset: float, steps: int):
@@ -58,14 +64,9 @@ def aim_params(pitch, limits: tuple, contact: float, run_in: float, face_offset:
     return out
 
 
-@_jit
-def _clamp(x, y, xl, yl, cut):
-    x, y = min(max(x, -xl), xl), min(max(y, -yl), yl)
-    excess = abs(x) + abs(y) - cut
-    if excess > 0.0:
-        x -= math.copysign(0.5 * excess, x)
-        y -= math.copysign(0.5 * excess, y)
-    return x, y
+# the reference's own clamp, compiled (its cache follows tactics.py; the kernels here that
+# call it follow it through the guard above)
+clamp_xy = _jit(tactics.clamp_xy)
 
 
 @_jit
@@ -77,11 +78,11 @@ def _fits(x, y, th, ap):
         return True
     ux, uy = math.cos(th), math.sin(th)
     cx, cy = x - contact * ux, y - contact * uy
-    kx, ky = _clamp(cx, cy, xl, yl, cut)
+    kx, ky = clamp_xy(cx, cy, xl, yl, cut)
     if math.hypot(kx - cx, ky - cy) > off:
         return False
     ex, ey = kx - run_in * ux, ky - run_in * uy
-    fx, fy = _clamp(ex, ey, xl, yl, cut)
+    fx, fy = clamp_xy(ex, ey, xl, yl, cut)
     return fx == ex and fy == ey
 
 

@@ -17,13 +17,17 @@ import math
 import numba
 import numpy as np
 
-from mirosot_sim.team import aim_kernel, keeper, roles, tactics
-from mirosot_sim.team.aim_kernel import strike_aim
+from mirosot_sim.team import aim_kernel, keeper, restarts, roles, tactics
+from mirosot_sim.team.aim_kernel import clamp_xy, strike_aim
 from planners import accel, strike_kernel
 from planners.strike_kernel import strike_goal
 
-# the kernels called here and the role codes are frozen into this module's cached machine code
-accel.guard_cache(__file__, aim_kernel.__file__, strike_kernel.__file__, roles.__file__)
+# the kernels and reference functions called here and the role codes are frozen into this
+# module's cached machine code
+accel.guard_cache(
+    __file__,
+    *(m.__file__ for m in (aim_kernel, strike_kernel, roles, tactics, restarts, keeper)),
+)
 
 # game phases as codes (GameState.phase)
 PLAY, KICKOFF, FREE_BALL, PENALTY_KICK, GOAL_KICK = range(5)
@@ -76,12 +80,10 @@ S_ROLE, S_STALLED, S_BACKING, S_FLIPPED = range(4)
     T_CONTEST,
     T_BESIDE,
     T_STEP_OUT,
-    T_PUSH_SPEED,
-    T_PUSH_RUN_IN,
     T_AIM_AT,
     T_STRIKE_AT,
     T_LEN,
-) = range(42)
+) = range(40)
 
 HALF_PI = math.pi / 2
 TWO_PI = 2.0 * math.pi
@@ -117,7 +119,6 @@ def team_params(team) -> np.ndarray:
     head[T_AXIS_COS], head[T_AXIS_NEAR] = team.AXIS_COS, team.AXIS_NEAR
     head[T_CONTEST] = team.CONTEST
     head[T_BESIDE], head[T_STEP_OUT] = keeper.BESIDE, keeper.STEP_OUT
-    head[T_PUSH_SPEED], head[T_PUSH_RUN_IN] = keeper.PUSH_SPEED, keeper.PUSH_RUN_IN
     head[T_AIM_AT], head[T_STRIKE_AT] = T_LEN, T_LEN + len(ap)
     out = np.concatenate([head, ap, cp])
     out.flags.writeable = False
@@ -126,22 +127,17 @@ def team_params(team) -> np.ndarray:
 
 def game_vector(game, team: str) -> np.ndarray:
     """[phase code, 1.0 if ``team`` takes the restart else 0.0, spot x, spot y (m)] of a
-    GameState (None: play)."""
+    GameState (None: play, :data:`PLAY_VECTOR`)."""
     if game is None:
-        return np.array([float(PLAY), 0.0, 0.0, 0.0])
+        return PLAY_VECTOR
     sx, sy = game.spot if game.spot is not None else (0.0, 0.0)
-    return np.array([float(PHASE_CODES[game.phase]), float(game.takes(team)), sx, sy])
+    out = np.array([float(PHASE_CODES[game.phase]), float(game.takes(team)), sx, sy])
+    out.flags.writeable = False  # as PLAY_VECTOR: one compiled signature for both
+    return out
 
 
-@_jit
-def _clamp_xy(x, y, hl, hw, cut):
-    """tactics.clamp_xy."""
-    x, y = min(max(x, -hl), hl), min(max(y, -hw), hw)
-    excess = abs(x) + abs(y) - cut
-    if excess > 0:
-        x -= math.copysign(excess / 2, x)
-        y -= math.copysign(excess / 2, y)
-    return x, y
+PLAY_VECTOR = np.array([float(PLAY), 0.0, 0.0, 0.0])
+PLAY_VECTOR.flags.writeable = False
 
 
 @_jit
@@ -149,7 +145,7 @@ def _strike(x, y, th, bx, by, bvx, bvy, ax, ay, tp):
     """Tactics._strike: (x, y, φ, run-in, speed)."""
     cp = tp[int(tp[T_STRIKE_AT]) :]
     gx, gy, phi, speed = strike_goal(x, y, th, bx, by, bvx, bvy, ax, ay, cp)
-    cx, cy = _clamp_xy(gx, gy, tp[T_CF_X], tp[T_CF_Y], tp[T_CF_CUT])
+    cx, cy = clamp_xy(gx, gy, tp[T_CF_X], tp[T_CF_Y], tp[T_CF_CUT])
     return cx, cy, phi, tp[T_RUN_IN], speed
 
 
@@ -167,16 +163,9 @@ def _guard_y(bx, by, vx, vy, keeper_y, side, line, contact, g, tp):
     return min(max(y, -g), g)
 
 
-@_jit
-def _out_of_disc(x, y, cx, cy, r, side):
-    """restarts._out_of_disc."""
-    dx, dy = x - cx, y - cy
-    d = math.hypot(dx, dy)
-    if d >= r:
-        return x, y
-    if d < 1e-9:
-        dx, dy, d = side, 0.0, 1.0
-    return cx + dx * r / d, cy + dy * r / d
+# the reference's own leaves, compiled (their caches follow their modules)
+_out_of_disc = _jit(restarts._out_of_disc)
+_push_along_line = _jit(keeper.push_along_line)
 
 
 @_jit
@@ -261,13 +250,11 @@ def prepare(own, others, ball, side, tp, game, state, back_to, striker, idx, pos
             px, py, pth, speed, length = side * line, gy, HALF_PI, 0.0, 0.0
             in_box = bx * side > hl - tp[T_PA_DEPTH] and abs(by) < tp[T_PA_HW]
             if in_box and abs(bx) < hl and math.hypot(bvx, bvy) < 0.3:
-                if bx * side > line - contact:  # beside it: keeper.push_along_line
-                    s = 1.0 if by >= y0 else -1.0
-                    if bx * side > tp[T_PUSH_LIMIT]:
-                        py = by - s * tp[T_BESIDE]
-                    else:
-                        py, pth = by - s * contact, s * HALF_PI
-                        speed, length = tp[T_PUSH_SPEED], tp[T_PUSH_RUN_IN]
+                if bx * side > line - contact:  # beside it (keeper.beside): pushed along
+                    pose, speed, length = _push_along_line(
+                        bx, by, y0, side, line, contact, tp[T_PUSH_LIMIT]
+                    )
+                    px, py, pth = pose
                 else:  # clear it, from within the penalty area
                     a = math.atan2(-0.5 * by, -side)
                     ax, ay = bx + math.cos(a), by + math.sin(a)
@@ -309,7 +296,7 @@ def prepare(own, others, ball, side, tp, game, state, back_to, striker, idx, pos
             x, y = bx - attack * 0.35, 0.45 * by + wing * 0.25
             th = 0.0 if attack > 0 else math.pi
             x = side * min(side * x, tp[T_DEFENCE_X] - tp[T_SUPPORT_GAP])
-        x, y = _clamp_xy(x, y, tp[T_CM_X], tp[T_CM_Y], tp[T_CM_CUT])
+        x, y = clamp_xy(x, y, tp[T_CM_X], tp[T_CM_Y], tp[T_CM_CUT])
         if x * side > front and abs(y) < ga_hw + margin:
             x = side * front
         goals[i, 0], goals[i, 1], goals[i, 2] = x, y, th

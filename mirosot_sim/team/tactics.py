@@ -206,18 +206,6 @@ class Tactics:
             - pitch.penalty_arc_depth
             - self.DEFENCE_OUTSIDE
         )
-        # the compiled aim and contact pose with their parameter vectors (None: numpy),
-        # called directly by _aim and _strike, not through strike_aim and strike_pose:
-        # their per-call conversions and lookups cost ~4 µs a match frame, the margin of
-        # its 35x real time
-        self._kernels: tuple | None = None
-        if accel.enabled():  # compiled (or loaded from numba's cache) before any clock runs
-            from planners import strike_kernel
-
-            strike_aim(0.9 * pitch.half_length, 0.9 * pitch.half_width, 1, pitch, self.strike)
-            ap = _aim_params(pitch, self.strike)
-            cp = strike_kernel.strike_params(self.strike)
-            self._kernels = (_aim_kernel(), ap, strike_kernel, cp)
 
     def targets(self, roles: list[Role], robots, ball, side: int):
         """(n, 3) target poses [x, y, θ], (n,) arrival speeds and (n,) run-in lengths for
@@ -258,7 +246,7 @@ class Tactics:
                 continue
             speed = 0.0
             if role == striker:
-                aim = self._aim(bx, by, attack)
+                aim = strike_aim(bx, by, attack, p, self.strike)
                 pose, length, speed = self._strike(rows[i], ball, aim)
                 x, y, th = pose
                 if not (x * side > front and abs(y) < p.goal_area_half_width + m):
@@ -321,26 +309,11 @@ class Tactics:
         y = min(max(y, -reach), reach)
         return gx - side * (p.half_length - line), y
 
-    def _aim(self, bx: float, by: float, attack: int) -> tuple[float, float]:
-        """:func:`strike_aim` for this pitch and strike (the compiled one called directly:
-        the striker asks every frame)."""
-        if self._kernels is None or not accel.enabled():
-            return strike_aim(bx, by, attack, self.pitch, self.strike)
-        aim_k, ap = self._kernels[0], self._kernels[1]
-        return aim_k.strike_aim(bx, by, float(attack), ap)
-
     def _strike(self, row, ball, aim) -> tuple[tuple[float, float, float], float, float]:
         """The contact pose, run-in and speed to strike ``ball`` towards ``aim``."""
         x, y, th, vx, vy = float(row[0]), float(row[1]), float(row[2]), row[3], row[4]
         v = vx * math.cos(th) + vy * math.sin(th)
-        if self._kernels is None or not accel.enabled():
-            gx, gy, phi, length, speed = strike_pose((x, y, th, v), ball, aim, self.strike)
-        else:  # strike_pose's compiled branch, called directly (every frame, twice)
-            goal_k, cp = self._kernels[2], self._kernels[3]
-            bx, by, bvx, bvy = ball[0], ball[1], ball[2], ball[3]
-            ax, ay = float(aim[0]), float(aim[1])
-            gx, gy, phi, speed = goal_k.strike_goal(x, y, th, bx, by, bvx, bvy, ax, ay, cp)
-            length = self.strike.run_in
+        gx, gy, phi, length, speed = strike_pose((x, y, th, v), ball, aim, self.strike)
         # the contact pose of a ball at a wall may lie in it: the nearest place the robot
         # can be (as near the wall as its planner lets it)
         x, y = clamp_xy(gx, gy, *self._clamp_field)

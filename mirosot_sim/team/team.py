@@ -342,7 +342,7 @@ class Team:
         """:meth:`prepare` in one compiled call (``prepare_kernel``), from the roles to
         the obstacles; the same arithmetic, to rounding."""
         kernel, tp, games = self._kernel
-        gv = games.get(id(game)) if game is not None else _PLAY
+        gv = games.get(id(game)) if game is not None else (None, kernel.PLAY_VECTOR)
         if gv is None or gv[0] is not game:
             gv = (game, kernel.game_vector(game, self.name))
             if len(games) > 8:
@@ -415,7 +415,6 @@ class Team:
 
 
 _ROLES = tuple(Role)  # by value
-_PLAY = (None, None)  # replaced by the play vector on first use
 _NO_IDX = np.zeros(0, dtype=np.intp)
 _NO_POSES = np.zeros((0, 4))
 
@@ -426,9 +425,6 @@ def _compiled_preparation(team: Team) -> tuple:
     runs."""
     from mirosot_sim.team import prepare_kernel as kernel
 
-    global _PLAY
-    if _PLAY[1] is None:
-        _PLAY = (None, kernel.game_vector(None, "blue"))
     tp = kernel.team_params(team)
     n = team.n
     rows = np.zeros((n, 6))
@@ -438,7 +434,7 @@ def _compiled_preparation(team: Team) -> tuple:
         for a in (own, others, ball):
             a.flags.writeable = writeable
         kernel.prepare(
-            own, others, ball, -1.0, tp, _PLAY[1], team._state.copy(),
+            own, others, ball, -1.0, tp, kernel.PLAY_VECTOR, team._state.copy(),
             team._back_to.copy(), -1, _NO_IDX, _NO_POSES,
         )  # fmt: skip
     return kernel, tp, {}

@@ -37,20 +37,19 @@ def test_pending_work_goes_through_space_step_and_deferred_work_is_done():
     body = pymunk.Body(1.0, 1.0)
     space.add(body, pymunk.Circle(body, 0.1))
     stepper = SpaceStepper(space)
-    step = stepper.begin()  # a new body to check: pymunk's own step
-    assert step == space.step
-    step(0.01)
-    stepper.end()
+    with stepper as step:  # a new body to check: pymunk's own step
+        assert step == space.step
+        step(0.01)
     calls = []
     space.add_post_step_callback(lambda s, key: calls.append(s), "key")
-    assert stepper.begin() == space.step  # a post-step callback waits: pymunk's own step
-    space.step(0.01)
+    with stepper as step:  # a post-step callback waits: pymunk's own step
+        assert step == space.step
+        step(0.01)
     assert calls == [space]
-    step = stepper.begin()  # nothing pending: straight to chipmunk, the space locked
-    assert step != space.step and space._locked
     extra = pymunk.Body(1.0, 1.0)
-    space.add(extra)  # deferred, as in a collision callback during a step
-    assert extra not in space.bodies
-    step(0.01)
-    stepper.end()
+    with stepper as step:  # nothing pending: straight to chipmunk, the space locked
+        assert step != space.step and space._locked
+        space.add(extra)  # deferred, as in a collision callback during a step
+        assert extra not in space.bodies
+        step(0.01)
     assert not space._locked and extra in space.bodies
