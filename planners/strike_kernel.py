@@ -3,7 +3,8 @@
 ``strike`` holds the reference (plain floats) and explains each step; this is the same
 arithmetic in one compiled call (~1 µs instead of 6-20 µs of Python), imported only when
 :func:`planners.accel.enabled`. The config travels as one float vector (numba's dispatch
-costs per argument): :func:`strike_params` packs it.
+costs per argument): :func:`strike_params` packs it. The face-normal solve is the
+reference's own function, compiled.
 """
 
 from __future__ import annotations
@@ -12,6 +13,8 @@ import math
 
 import numba
 import numpy as np
+
+from . import accel, strike
 
 # Indices into the vector built by ``strike_params`` (StrikeConfig's fields by name).
 FIELDS = (
@@ -53,9 +56,12 @@ FIELDS = (
     C_CORNER_SPEED,
 ) = range(len(FIELDS))
 
-ALONG_WALL = 0.9  # as strike.ALONG_WALL (a test holds them equal)
+ALONG_WALL = strike.ALONG_WALL
 
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
+
+# strike.py's constant and Newton solve are compiled into these kernels (accel.guard_cache)
+accel.guard_cache(__file__, strike.__file__)
 
 
 _PACKED: dict[int, tuple[object, np.ndarray]] = {}
@@ -96,25 +102,8 @@ def _roll(x, y, vx, vy, seconds, decel, hl, hw, e):
     return x, y, vx, vy
 
 
-@_jit
-def _face_normal(aim, vx, vy, speed, e, limit):
-    if vx == 0.0 and vy == 0.0:
-        return aim
-    ca, sa = math.cos(aim), math.sin(aim)
-    va, vt = vx * ca + vy * sa, -vx * sa + vy * ca
-    k, psi = 1.0 + e, 0.0
-    for _ in range(8):
-        c, s = math.cos(psi), math.sin(psi)
-        vn = va * c + vt * s
-        f = vt + k * (speed - vn) * s
-        df = k * ((speed - vn) * c - (vt * c - va * s) * s)
-        if df == 0.0:
-            break
-        step = f / df
-        psi = max(-limit, min(limit, psi - step))
-        if abs(step) < 1e-7:
-            break
-    return aim + psi
+# the reference's own Newton solve, compiled (its cache follows strike.py)
+_face_normal = _jit(strike.face_normal)
 
 
 @_jit

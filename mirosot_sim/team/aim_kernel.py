@@ -4,7 +4,8 @@
 up to a dozen :func:`tactics.strike_fits` checks to find a direction that fits the pitch
 (~35 µs of Python, ~1 µs here). Imported only when :func:`planners.accel.enabled`; the
 pitch and strike numbers travel as one vector (numba's dispatch costs per argument),
-packed by :func:`aim_params`.
+packed by :func:`aim_params`. The clamp is the reference's own ``tactics.clamp_xy``,
+compiled.
 """
 
 from __future__ import annotations

@@ -19,14 +19,14 @@ import numpy as np
 
 from mirosot_sim.team import aim_kernel, keeper, restarts, roles, tactics
 from mirosot_sim.team.aim_kernel import clamp_xy, strike_aim
-from planners import accel, strike_kernel
+from planners import accel, strike, strike_kernel
 from planners.strike_kernel import strike_goal
 
 # the kernels and reference functions called here and the role codes are frozen into this
 # module's cached machine code
 accel.guard_cache(
     __file__,
-    *(m.__file__ for m in (aim_kernel, strike_kernel, roles, tactics, restarts, keeper)),
+    *(m.__file__ for m in (aim_kernel, strike_kernel, strike, roles, tactics, restarts, keeper)),
 )
 
 # game phases as codes (GameState.phase)
