@@ -36,7 +36,8 @@ from .tuning import MIN_PUSH_WEIGHT, OVERSHOOT, STEP_LIMIT
 
 # the constants above are frozen into the cached machine code: a change to them must
 # drop the cache (see accel.guard_cache)
-accel.guard_cache(__file__, approach.__file__, clearance.__file__, tuning.__file__)
+DEPENDS = (approach.__file__, clearance.__file__, tuning.__file__)
+accel.guard_cache(__file__, *DEPENDS)
 
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
 
@@ -825,14 +826,14 @@ def _touch(touch, B: int) -> np.ndarray:
     return np.ascontiguousarray(touch, dtype=np.int64)
 
 
-def plan_compiled(planner, req, lams: np.ndarray) -> PathBatch:
-    """The kernel for a validated request; lams (B,) each robot's λ."""
-    cfg = planner.config
-    B = len(req)
+def planner_inputs(planner, lams: np.ndarray) -> tuple:
+    """What :func:`plan` reads of a planner besides the request: (fp, ip, M, N, λ rows,
+    basis stacks, λ values); lams (B,) each robot's λ."""
     cached = planner.__dict__.get("_kernel")
     if cached is None:  # the config is frozen: build these once
         from .bezier_planner import polygon_width
 
+        cfg = planner.config
         m = cfg.num_points
         cached = planner.__dict__["_kernel"] = (
             *kernel_params(cfg),
@@ -842,29 +843,25 @@ def plan_compiled(planner, req, lams: np.ndarray) -> PathBatch:
         )
     fp, ip, m, M, N = cached
     values, rows = _lam_rows(lams)
-    stacks = basis_stacks(values, m, N + 1)
-    goals, points, trio = np.empty((B, 3)), np.empty((B, M, 2)), np.empty((3, B, M))
-    per, ints, ctrl = np.empty((4, B)), np.empty((5, B), dtype=np.int64), np.empty((B, N, 2))
-    c = np.ascontiguousarray
-    plan(
-        c(req.starts),
-        c(req.goals),
-        c(req.obstacles),
-        c(req.run_in),
-        c(req.faces, dtype=np.int64),
-        _keep(req.keep_out, B),
-        _touch(req.touch, B),
-        rows,
-        stacks,
-        fp,
-        ip,
-        goals,
-        points,
-        trio,
-        per,
-        ints,
-        ctrl,
+    return fp, ip, M, N, rows, basis_stacks(values, m, N + 1), values
+
+
+def batch_buffers(B: int, M: int, N: int) -> tuple:
+    """Fresh output arrays of :func:`plan` for B robots: (goals, points, [s, curvature,
+    heading], per-robot floats, per-robot integers, control points)."""
+    return (
+        np.empty((B, 3)),
+        np.empty((B, M, 2)),
+        np.empty((3, B, M)),
+        np.empty((4, B)),
+        np.empty((5, B), dtype=np.int64),
+        np.empty((B, N, 2)),
     )
+
+
+def as_batch(planner, values: tuple[float, ...], out: tuple) -> PathBatch:
+    """The PathBatch of :func:`plan`'s filled output arrays ``out`` (:func:`batch_buffers`)."""
+    goals, points, trio, per, ints, ctrl = out
     return PathBatch(
         points=points,
         s=trio[0],
@@ -881,7 +878,30 @@ def plan_compiled(planner, req, lams: np.ndarray) -> PathBatch:
         count=ints[3],
         order=ints[4],
         control_points=ctrl,
-        clearance=cfg.clearance,
+        clearance=planner.config.clearance,
         lam=values[0] if len(values) == 1 else None,
         planner=planner.name,
     )
+
+
+def plan_compiled(planner, req, lams: np.ndarray) -> PathBatch:
+    """The kernel for a validated request; lams (B,) each robot's λ."""
+    B = len(req)
+    fp, ip, M, N, rows, stacks, values = planner_inputs(planner, lams)
+    out = batch_buffers(B, M, N)
+    c = np.ascontiguousarray
+    plan(
+        c(req.starts),
+        c(req.goals),
+        c(req.obstacles),
+        c(req.run_in),
+        c(req.faces, dtype=np.int64),
+        _keep(req.keep_out, B),
+        _touch(req.touch, B),
+        rows,
+        stacks,
+        fp,
+        ip,
+        *out,
+    )
+    return as_batch(planner, values, out)

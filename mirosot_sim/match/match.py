@@ -303,17 +303,28 @@ class Match:
         teams = [self.teams[t] for t in playing]
         targets = {} if over is None else over.targets
         t1 = clock()
+        # a team on one compiled Bézier-family planner does its whole frame in one call
+        # (timed as planning); the others prepare, plan together and drive
+        fused = [t for t, team in zip(playing, teams, strict=True) if team.fused]
+        stepwise = [t for t in playing if t not in fused]
         plans = [
-            team.prepare(*split[t], balls[t], ref.sides[t], targets.get(t), game=ref.game)
-            for t, team in zip(playing, teams, strict=True)
+            self.teams[t].prepare(*split[t], balls[t], ref.sides[t], targets.get(t), game=ref.game)
+            for t in stepwise
         ]
         wheels = {}
-        t2 = t3 = clock()
+        t2 = clock()
+        for t in fused:
+            wheels[t] = self.teams[t].frame(
+                *split[t], balls[t], ref.sides[t], targets.get(t), game=ref.game,
+                dt=world.control_dt,
+            )[1]  # fmt: skip
         if plans:
-            plan_teams(teams, plans)  # both teams' robots in as few planner calls as possible
-            t3 = clock()
-            wheels = dict(
-                zip(playing, drive(self.controller, plans, world.control_dt), strict=True)
+            # both teams' robots in as few planner calls as possible
+            plan_teams([self.teams[t] for t in stepwise], plans)
+        t3 = clock()
+        if plans:
+            wheels.update(
+                zip(stepwise, drive(self.controller, plans, world.control_dt), strict=True)
             )
         t4 = clock()
         setpoints = np.zeros((world.n_robots, 2))

@@ -51,6 +51,11 @@ class Placer:
             a = np.arange(m) * (2 * np.pi / m)
             rings.append(r * np.column_stack([np.cos(a), np.sin(a)]))
         self._offsets = np.concatenate(rings)  # nearest first
+        # the target alone, its first rings, then whole chunks: most targets are free, and a
+        # chunk's cost is in its points (the same first free point, found sooner)
+        edges = [0, 1, min(65, len(self._offsets))]
+        edges += list(range(edges[-1] + chunk, len(self._offsets), chunk)) + [len(self._offsets)]
+        self._chunks = [(a, b) for a, b in zip(edges, edges[1:], strict=False) if b > a]
         hl, hw = pitch.half_length + pitch.goal_depth, pitch.half_width
         gx, gy = np.meshgrid(np.arange(-hl, hl + step, step), np.arange(-hw, hw + step, step))
         self._grid = np.column_stack([gx.ravel(), gy.ravel()])
@@ -78,8 +83,8 @@ class Placer:
         target = np.asarray(target, dtype=float)
         obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 2)
         clear = np.asarray(clear, dtype=float).reshape(-1)
-        for start in range(0, self._offsets.shape[0], self.chunk):
-            pts = target + self._offsets[start : start + self.chunk]
+        for start, stop in self._chunks:
+            pts = target + self._offsets[start:stop]
             ok = np.flatnonzero(self._valid(pts, obstacles, clear, allowed))
             if ok.size:
                 return pts[ok[0]].copy()

@@ -24,10 +24,10 @@ from planners.strike_kernel import strike_goal
 
 # the kernels and reference functions called here and the role codes are frozen into this
 # module's cached machine code
-accel.guard_cache(
-    __file__,
-    *(m.__file__ for m in (aim_kernel, strike_kernel, strike, roles, tactics, restarts, keeper)),
+DEPENDS = tuple(
+    m.__file__ for m in (aim_kernel, strike_kernel, strike, roles, tactics, restarts, keeper)
 )
+accel.guard_cache(__file__, *DEPENDS)
 
 # game phases as codes (GameState.phase)
 PLAY, KICKOFF, FREE_BALL, PENALTY_KICK, GOAL_KICK = range(5)

@@ -25,6 +25,7 @@ from planners import (
     plan_together,
 )
 from planners.base import Request
+from planners.bezier_planner import BezierPlanner, _lams
 
 
 @dataclass
@@ -137,8 +138,10 @@ class Team:
         self._other_rows: dict[int, np.ndarray] = {}
         self._orders: dict[tuple, np.ndarray] = {}  # obstacle orders for contested balls
         self._kernel = None  # the compiled preparation (prepare_kernel) and its numbers
+        self._fused = None  # the compiled whole frame (frame_kernel) and its inputs
         if accel.enabled() and n > 0:
             self._kernel = _compiled_preparation(self)
+            self._fused = _compiled_frame(self)
 
     # a robot blocked this long backs off for a moment, as a team's own software would,
     # rather than pushing until the referee has to separate it
@@ -341,32 +344,108 @@ class Team:
     def _prepare_compiled(self, own, others, ball, side, targets, game) -> TeamPlan:
         """:meth:`prepare` in one compiled call (``prepare_kernel``), from the roles to
         the obstacles; the same arithmetic, to rounding."""
-        kernel, tp, games = self._kernel
+        kernel, tp, _ = self._kernel
+        idx, poses = self._target_arrays(targets)
+        rk = self.roles
+        striker = -1 if rk.striker is None else rk.striker
+        goals, arrive, run_in, starts, obstacles, touch, keep, striker = kernel.prepare(
+            own, others, ball, float(side), tp, self._game_vector(game), self._state,
+            self._back_to, striker, idx, poses,
+        )  # fmt: skip
+        roles = self._striker_and_roles(striker)
+        return self._plan(roles, goals, arrive, run_in, starts, obstacles, touch, keep, own)
+
+    def _game_vector(self, game: GameState | None) -> np.ndarray:
+        """The compiled preparation's vector of a game state (cached per state object)."""
+        kernel, _, games = self._kernel
         gv = games.get(id(game)) if game is not None else (None, kernel.PLAY_VECTOR)
         if gv is None or gv[0] is not game:
             gv = (game, kernel.game_vector(game, self.name))
             if len(games) > 8:
                 games.clear()
             games[id(game)] = gv  # the state kept alive with it: its id is not reused
+        return gv[1]
+
+    def _target_arrays(self, targets) -> tuple[np.ndarray, np.ndarray]:
+        """An agent's orders as the compiled preparation takes them: (k,) robot indices
+        and (k, 4) poses."""
         if targets is None:
-            idx, poses = _NO_IDX, _NO_POSES
-        else:
-            idx, poses = targets
-            # fresh arrays: one compiled signature whatever the caller's flags
-            idx = np.array(idx, dtype=np.intp).reshape(-1)
-            poses = np.array(poses, dtype=np.float64).reshape(len(idx), 4)
-            if len(idx) and (idx.min() < -self.n or idx.max() >= self.n):  # numba won't check
-                raise IndexError(f"team {self.name}: robot indices {idx} for {self.n} robots")
-            idx = idx % self.n
+            return _NO_IDX, _NO_POSES
+        idx, poses = targets
+        # fresh arrays: one compiled signature whatever the caller's flags
+        idx = np.array(idx, dtype=np.intp).reshape(-1)
+        poses = np.array(poses, dtype=np.float64).reshape(len(idx), 4)
+        if len(idx) and (idx.min() < -self.n or idx.max() >= self.n):  # numba won't check
+            raise IndexError(f"team {self.name}: robot indices {idx} for {self.n} robots")
+        return idx % self.n, poses
+
+    def _striker_and_roles(self, striker: int) -> list[Role]:
+        """After a compiled preparation: the role keeper told the striker and the roles."""
         rk = self.roles
-        striker = -1 if rk.striker is None else rk.striker
-        goals, arrive, run_in, starts, obstacles, touch, keep, striker = kernel.prepare(
-            own, others, ball, float(side), tp, gv[1], self._state, self._back_to,
-            striker, idx, poses,
-        )  # fmt: skip
         rk.striker = None if striker < 0 else striker
         rk.roles = roles = [_ROLES[c] for c in self._state[0].tolist()]
-        return self._plan(roles, goals, arrive, run_in, starts, obstacles, touch, keep, own)
+        return roles
+
+    @property
+    def fused(self) -> bool:
+        """Whether :meth:`frame` is one compiled call: the compiled kernels are on and every
+        robot of the team uses one compiled Bézier-family planner."""
+        return self._fused is not None and accel.enabled()
+
+    def frame(
+        self,
+        own: np.ndarray,
+        others: np.ndarray,
+        ball: np.ndarray,
+        side: int,
+        targets: tuple[np.ndarray, np.ndarray] | None = None,
+        *,
+        game: GameState | None = None,
+        dt: float,
+    ) -> tuple[TeamPlan, np.ndarray]:
+        """A whole control frame: (the planned TeamPlan, (n, 2) wheel set-points rad/s)
+        for a frame of ``dt`` s. Where :attr:`fused`, one compiled call (``frame_kernel``)
+        does what :meth:`prepare`, :func:`plan_teams` and :func:`drive` do, with the same
+        numbers; else those three. The call's whole time goes to the planner clock."""
+        if not self.fused:
+            plan = self.prepare(own, others, ball, side, targets, game=game)
+            if self.n == 0:
+                return plan, np.zeros((0, 2))
+            plan_teams([self], [plan])
+            return plan, drive(self.controller, [plan], dt)[0]
+        from planners.bezier_kernel import as_batch, batch_buffers
+
+        self.game = game
+        fk, planner, (fp, ip, M, N, rows, stacks, values), cfp, top = self._fused
+        kernel, tp, _ = self._kernel
+        idx, poses = self._target_arrays(targets)
+        rk = self.roles
+        n = self.n
+        out = batch_buffers(n, M, N)
+        wheels = np.empty((n, 2))
+        t0 = time.perf_counter()
+        goals, arrive, run_in, starts, obstacles, touch, keep, striker = fk.team_frame(
+            own, others, ball, float(side), tp, self._game_vector(game), self._state,
+            self._back_to, -1 if rk.striker is None else rk.striker, idx, poses,
+            self._faces, rows, stacks, fp, ip, cfp, top, float(dt), *out, wheels,
+        )  # fmt: skip
+        clock = self.clock
+        clock.seconds += time.perf_counter() - t0
+        clock.replans += n
+        roles = self._striker_and_roles(striker)
+        batch = as_batch(planner, values, out)
+        self._faces[:] = batch.face  # remembered for the faces' hysteresis
+        plan = TeamPlan(
+            roles=roles,
+            goals=goals,
+            batches=[(batch, None)],
+            starts=starts,
+            arrive=arrive,
+            run_in=run_in,
+            omega=own[:, 5].copy(),
+        )
+        self.last = plan
+        return plan, wheels
 
     def _plan(self, roles, goals, arrive, run_in, starts, obstacles, touch, keep, own) -> TeamPlan:
         """The TeamPlan of a prepared frame, with a planning request per planner group
@@ -438,6 +517,40 @@ def _compiled_preparation(team: Team) -> tuple:
             team._back_to.copy(), -1, _NO_IDX, _NO_POSES,
         )  # fmt: skip
     return kernel, tp, {}
+
+
+def _compiled_frame(team: Team) -> tuple | None:
+    """(frame_kernel, the planner, its kernel inputs, the controller's vector, top speed)
+    for a team whose robots all use one compiled Bézier-family planner (else None),
+    the kernel called once so that it is compiled (or loaded from numba's cache)."""
+    if len(team._groups) != 1:
+        return None
+    planner, _ = next(iter(team._groups.values()))
+    if not isinstance(planner, BezierPlanner):
+        return None
+    from mirosot_sim.team import frame_kernel as fk
+    from planners import controller_kernel
+    from planners.bezier_kernel import batch_buffers, planner_inputs
+
+    n = team.n
+    inputs = planner_inputs(planner, _lams(((planner.config.lam_value, n),)))
+    cfg = team.controller.config
+    cfp, top = controller_kernel.controller_params(cfg), float(cfg.max_speed)
+    kernel, tp, _ = team._kernel
+    _, _, M, N, rows, stacks, _ = inputs
+    fp, ip = inputs[0], inputs[1]
+    own = np.zeros((n, 6))
+    own[:, 0] = np.linspace(-0.5, 0.5, n)
+    for writeable in (True, False):  # as _compiled_preparation
+        a, b, ball = own.copy(), own.copy(), np.zeros(4)
+        for x in (a, b, ball):
+            x.flags.writeable = writeable
+        fk.team_frame(
+            a, b, ball, -1.0, tp, kernel.PLAY_VECTOR, team._state.copy(),
+            team._back_to.copy(), -1, _NO_IDX, _NO_POSES, team._faces.copy(), rows, stacks,
+            fp, ip, cfp, top, 1 / 60, *batch_buffers(n, M, N), np.empty((n, 2)),
+        )  # fmt: skip
+    return fk, planner, inputs, cfp, top
 
 
 def _within(dx: float, dy: float, r: float) -> bool:

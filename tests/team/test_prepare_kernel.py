@@ -113,6 +113,7 @@ def test_compiled_preparation_is_the_python_over_a_recorded_match():
     with accel.forced(True):
         match = Match.from_config("middle", blue="bezier_like", yellow="bezier", seed=3)
     frames = []
+    match.teams["blue"]._fused = None  # step by step, through prepare (frame_kernel fuses it)
     spy = match.teams["blue"].prepare
 
     def record(own, others, ball, side, targets=None, *, game=None):
