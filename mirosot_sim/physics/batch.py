@@ -127,6 +127,11 @@ class SpaceStepper:
             except (ImportError, AttributeError):
                 self.step = None
 
+    @property
+    def direct(self) -> bool:
+        """Inside a run (``with``) that goes straight to chipmunk's step."""
+        return self._run
+
     def _pending(self) -> bool:
         s = self.space
         return bool(s._bodies_to_check or s._add_later or s._remove_later or s._post_step_callbacks)

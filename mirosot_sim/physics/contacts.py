@@ -16,6 +16,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 BALL = -1
 
 
@@ -25,7 +27,17 @@ class ContactLog:
     def __init__(self) -> None:
         self.clear()
         self.touching: set[tuple[int, int]] = set()  # robot pairs (i < j) in contact now
-        self.t = 0.0  # world time at the start of the current substep (s)
+        # world time at the start of the current substep (s), in an array that a compiled
+        # substep loop writes (physics.ccall)
+        self.clock = np.zeros(1)
+
+    @property
+    def t(self) -> float:
+        return float(self.clock[0])
+
+    @t.setter
+    def t(self, value: float) -> None:
+        self.clock[0] = value
 
     def clear(self) -> None:
         self.begins: list[tuple[int, int, float]] = []  # (a, b, t): a < b, or (BALL, robot)

@@ -234,6 +234,8 @@ class World:
         F = pb.BodyFields
         p, a, v, w = cols[F.POSITION], cols[F.ANGLE], cols[F.VELOCITY], cols[F.ANGULAR_VELOCITY]
         self._col_angle, self._col_omega, self._col_vel = a, w, v
+        self._ccols = np.array([a, w, v], dtype=np.int64)
+        self._handles = None  # set by _warm_up when the substeps are compiled
         self._col_pos = p
         self._robot_cols = np.array([p, p + 1, a, v, v + 1, w])  # -> [x, y, θ, vx, vy, ω]
         if self.loaded:
@@ -252,8 +254,22 @@ class World:
         """Compile the substep kernels (or load them from numba's cache) now, on the real
         buffers' types, so that the first timed step does not pay for it. Writes only the
         velocity buffer, which every substep refills before writing it to the bodies."""
-        from . import kernels
+        from . import ccall, kernels
 
+        # the substep loops in one compiled call each, where pymunk's handles allow
+        h = ccall.Handles(self.space, self._io)
+        self._handles = h if h.ok else None
+        if h.ok:  # no substeps: compiled, nothing stepped
+            counts, clock = h.counts, self._log.clock.copy()
+            snap, empty = self._snap, np.zeros((0, self.n_robots, 2))
+            ccall.substeps(
+                h.ptrs, *counts, snap, self._ccols, self.dt, empty, self._vel, clock, 0.0
+            )
+            if self.loaded:
+                ccall.loaded_substeps(
+                    h.ptrs, *counts, snap, self._kcols, np.zeros(4), self._wheel.copy(),
+                    self._cmd, self._per_wheel, self._out, clock, 0.0, 0,
+                )  # fmt: skip
         rims = np.zeros((1, self.n_robots, 2))
         kernels.motor_rims(self._wheel.copy(), self._cmd.copy(), 0.0, 0.0, 1.0, rims)
         kernels.substep_velocities(
@@ -461,11 +477,18 @@ class World:
         gain, limit = self._gain, self._limit
         log, t0 = self._log, self.frame * self.control_dt
         if self.compiled:
-            from . import kernels
+            from . import ccall, kernels
 
             fill, kcols, per_wheel = kernels.loaded_substep, self._kcols, self._per_wheel
             params = np.array([dt, half, gain, limit])
             with self._stepper as space_step:
+                h = self._handles
+                if h is not None and h.io is self._io and self._stepper.direct:
+                    ccall.loaded_substeps(
+                        h.ptrs, *h.counts, snap, kcols, params, wheel, cmd, per_wheel, out,
+                        log.clock, t0, k,
+                    )  # fmt: skip
+                    k = 0
                 for j in range(k):
                     fill(snap, kcols, params, wheel, cmd, per_wheel, out)
                     write()
@@ -484,8 +507,9 @@ class World:
         rolling_wheels(snap, cols, half, wheel, ws, self._reading)
 
     def _substeps_compiled(self, k: int) -> None:
-        """_substeps_numpy with each substep's arithmetic in one compiled call."""
-        from . import kernels
+        """_substeps_numpy with each substep's arithmetic in one compiled call, and the
+        whole loop in one (``ccall.substeps``) where pymunk's handles allow."""
+        from . import ccall, kernels
 
         rims = np.empty((k, self.n_robots, 2))
         kernels.motor_rims(
@@ -496,6 +520,10 @@ class World:
         ca, co, cv = self._col_angle, self._col_omega, self._col_vel
         log, t0 = self._log, self.frame * self.control_dt
         with self._stepper as space_step:
+            h = self._handles
+            if h is not None and h.io is self._io and self._stepper.direct:
+                ccall.substeps(h.ptrs, *h.counts, snap, self._ccols, dt, rims, vel, log.clock, t0)
+                return
             for j in range(k):
                 fill(snap, ca, co, cv, dt, rims[j], vel)
                 write()
