@@ -40,6 +40,17 @@ class WorldState:
         for a in [*arrays, *self.commands.values()]:
             a.flags.writeable = False
 
+    @classmethod
+    def of_read_only(cls, t, frame, ball, robots, wheels, commands, score) -> WorldState:
+        """A snapshot of arrays that are already read-only (the world's own, made every
+        frame): the same object, without the dataclass's per-field set-up."""
+        out = cls.__new__(cls)
+        out.__dict__.update(
+            t=t, frame=frame, ball=ball, robots=robots, wheels=wheels, commands=commands,
+            score=score,
+        )  # fmt: skip
+        return out
+
     def team_size(self, team: str) -> int:
         return self.robots[team].shape[0]
 

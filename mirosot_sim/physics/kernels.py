@@ -104,3 +104,16 @@ def rolling_wheels(snap, cp, ca, co, cv, half_axle, wheel, radius, rolls, readin
                 reading[i, w] = (v - side * om * half_axle) / radius[i, w]
             else:
                 reading[i, w] = wheel[i, w]
+
+
+@_jit
+def snapshot(snap, ball_cols, robot_cols, n, ball, robots):
+    """Fill ``ball`` (4,) [x, y, vx, vy] and ``robots`` (n, 6) [x, y, θ, vx, vy, ω] from the
+    last read ``snap``, θ wrapped to (-π, π] as ``state.wrap_angle`` wraps it."""
+    for c in range(4):
+        ball[c] = snap[0, ball_cols[c]]
+    two_pi = 2.0 * math.pi
+    for i in range(n):
+        for c in range(6):
+            robots[i, c] = snap[1 + i, robot_cols[c]]
+        robots[i, 2] = math.pi - (math.pi - robots[i, 2]) % two_pi

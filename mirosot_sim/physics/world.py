@@ -270,6 +270,10 @@ class World:
                     h.ptrs, *counts, snap, self._kcols, np.zeros(4), self._wheel.copy(),
                     self._cmd, self._per_wheel, self._out, clock, 0.0, 0,
                 )  # fmt: skip
+        n = self.n_robots
+        kernels.snapshot(
+            self._snap, self._ball_cols, self._robot_cols, n, np.empty(4), np.empty((n, 6))
+        )
         rims = np.zeros((1, self.n_robots, 2))
         kernels.motor_rims(self._wheel.copy(), self._cmd.copy(), 0.0, 0.0, 1.0, rims)
         kernels.substep_velocities(
@@ -581,28 +585,30 @@ class World:
         if self._state is not None:
             return self._state
         snap = self._snap
-        ball = snap[0, self._ball_cols]
-        rob = snap[1 : 1 + self.n_robots][:, self._robot_cols]
-        rob[:, 2] = wrap_angle(rob[:, 2])
+        n = self.n_robots
+        if self.compiled:
+            from . import kernels
+
+            ball, rob = np.empty(4), np.empty((n, 6))
+            kernels.snapshot(snap, self._ball_cols, self._robot_cols, n, ball, rob)
+        else:
+            ball = snap[0, self._ball_cols]
+            rob = snap[1 : 1 + n][:, self._robot_cols]
+            rob[:, 2] = wrap_angle(rob[:, 2])
         reading, cmd = self._reading.copy(), self._cmd.copy()  # each team's rows: views
+        for a in (ball, rob, reading, cmd):  # and so are the views
+            a.flags.writeable = False
         robots, wheels, cmds = {}, {}, {}
         for team in TEAMS:
             o, k = self._offset[team], self.team_sizes[team]
             robots[team] = rob[o : o + k]
             wheels[team] = reading[o : o + k]
             cmds[team] = cmd[o : o + k]
-        self._state = WorldState(
-            t=self.t,
-            frame=self.frame,
-            ball=ball,
-            robots=robots,
-            wheels=wheels,
-            commands=cmds,
-            score=dict(self.score),
+        self._state = WorldState.of_read_only(
+            self.t, self.frame, ball, robots, wheels, cmds, dict(self.score)
         )
         if self._offset["blue"] == 0:  # the teams are rows of one array, blue first
-            rob.flags.writeable = False
-            object.__setattr__(self._state, "_all", rob)
+            self._state.__dict__["_all"] = rob
         return self._state
 
     def copy(self) -> World:
