@@ -75,7 +75,10 @@ class StatsKeeper:
         robot_radius: float,
         ball_radius: float,
         frame_seconds: float = 1.0 / 60.0,
+        compiled: bool | None = None,
     ):
+        """``compiled``: the frame's geometry by the compiled kernel (None: where the
+        compiled kernels are on) or by the numpy reference."""
         self.pitch = pitch
         self.teams = {t: TeamStats() for t in TEAMS}
         self._sizes = dict(sizes)
@@ -96,6 +99,24 @@ class StatsKeeper:
         self._keepers: dict[str, np.ndarray] = {  # no plan: the roles' layout
             t: np.array([r == Role.GOALKEEPER for r in layout(sizes[t])], dtype=bool) for t in TEAMS
         }
+        # the frame's geometry in one compiled call (stats_kernel) unless told otherwise
+        self._kernel = None
+        if compiled is None:
+            from planners import accel
+
+            compiled = accel.enabled()
+        if compiled:
+            from mirosot_sim.match import stats_kernel
+
+            self._kernel = stats_kernel.frame_geometry
+            n = len(self._owner)
+            self._out = np.zeros(4)
+            self._mask_key: list | None = None
+            rows, ball = np.zeros((n, 6)), np.zeros(4)
+            for a in (rows, ball):  # compiled (or loaded) now, for snapshots' read-only rows
+                a.flags.writeable = False
+            flags = np.zeros(n, dtype=np.bool_)
+            self._kernel(rows, rows, self._owner, np.ones(n), flags, ball, 0.0, 0.0, 0.0, self._out)
 
     def update(
         self,
@@ -119,17 +140,34 @@ class StatsKeeper:
                     self._roles[team] = plan.roles
         if len(b) == 0:
             return
-        bx, by = b[:, 0], b[:, 1]
-        moved = np.bincount(self._owner, weights=np.hypot(bx - a[:, 0], by - a[:, 1]), minlength=2)
         ball_x, ball_y, vx, vy = after.ball.tolist()
-        gap = np.hypot(bx - ball_x, by - ball_y)
-        near = int(gap.argmin())
-        holder = int(self._owner[near]) if gap[near] < self.touch else -1
-        if holder >= 0:
-            self._held[holder] += 1
-        for k, team in enumerate(TEAMS):
-            self.teams[team].distance_m += float(moved[k])
-        self._goal_area(b, sides, plans)
+        if self._kernel is not None:
+            out = self._out
+            holder = self._kernel(
+                a, b, self._owner, self._own_array(sides), self._keeper_mask(plans),
+                after.ball, self.touch, self._area_x, self._area_hw, out,
+            )  # fmt: skip
+            if holder >= 0:
+                self._held[holder] += 1
+            m0, m1, in0, in1 = out.tolist()
+            blue, yellow = self.teams["blue"], self.teams["yellow"]
+            blue.distance_m += m0
+            yellow.distance_m += m1
+            for st, count in ((blue, in0), (yellow, in1)):
+                for _ in range(int(count)):  # one frame each, as the reference adds them
+                    st.own_goal_area_s += self._dt
+        else:
+            bx, by = b[:, 0], b[:, 1]
+            weights = np.hypot(bx - a[:, 0], by - a[:, 1])
+            moved = np.bincount(self._owner, weights=weights, minlength=2)
+            gap = np.hypot(bx - ball_x, by - ball_y)
+            near = int(gap.argmin())
+            holder = int(self._owner[near]) if gap[near] < self.touch else -1
+            if holder >= 0:
+                self._held[holder] += 1
+            for k, team in enumerate(TEAMS):
+                self.teams[team].distance_m += float(moved[k])
+            self._goal_area(b, sides, plans)
         kicked = math.hypot(vx, vy) - math.hypot(before.ball[2], before.ball[3]) > 0.3
         if kicked and holder >= 0:
             team = TEAMS[holder]
@@ -206,9 +244,9 @@ class StatsKeeper:
                 # (a list's own ``clear`` is its method: ask for the arrays by ``points``);
                 # plain lists: five robots cost less so than as arrays
                 stacked = hasattr(batch, "points")
-                clear = batch.clear.tolist() if stacked else [p.clear for p in batch]
+                clear = batch.clear.tolist() if stacked else [bool(p.clear) for p in batch]
                 st.paths += len(clear)
-                st.paths_not_clear += sum(1 for c in clear if not c)
+                st.paths_not_clear += clear.count(False)
 
     def _goal_area(self, xy: np.ndarray, sides: dict[str, int], plans) -> None:
         """Field robots' seconds in their own goal area (the goal behind it included), from
@@ -220,6 +258,11 @@ class StatsKeeper:
             for k, (x, y, *_), u in zip(range(len(own)), xy.tolist(), own, strict=True)
             if x * u >= area_x and abs(y) <= area_hw
         ]
+        self._count_in_area(inside, plans)
+
+    def _count_in_area(self, inside: list[int], plans) -> None:
+        """Add a frame's seconds for each robot of ``inside`` (blue first) that is not its
+        team's goalkeeper."""
         nb = self._sizes["blue"]
         for k in inside:
             team, i = ("blue", k) if k < nb else ("yellow", k - nb)
@@ -230,6 +273,33 @@ class StatsKeeper:
                 keeper = bool(self._keepers[team][i])
             if not keeper:
                 self.teams[team].own_goal_area_s += self._dt
+
+    def _keeper_mask(self, plans) -> np.ndarray:
+        """(N,) bool, blue first: the goalkeepers by each team's plan of this frame, or by
+        the roles' layout for a team without one (cached while the roles hold)."""
+        key = []
+        for team in TEAMS:
+            plan = None if plans is None else plans.get(team)
+            ok = plan is not None and len(plan.roles) == self._sizes[team]
+            key.append(plan.roles if ok else None)
+        if key != self._mask_key:
+            keeper = Role.GOALKEEPER
+            self._mask = np.concatenate(
+                [
+                    self._keepers[t] if r is None else np.array([x == keeper for x in r], bool)
+                    for t, r in zip(TEAMS, key, strict=True)
+                ]
+            )
+            self._mask_key = [None if r is None else list(r) for r in key]
+        return self._mask
+
+    def _own_array(self, sides: dict[str, int]) -> np.ndarray:
+        """(N,) float the goal each robot defends, cached per ends (the kernel's input)."""
+        key = (sides["blue"], sides["yellow"])
+        if self.__dict__.get("_own_key_a") != key:
+            self._own_a = np.array(self._sides_of(sides))
+            self._own_key_a = key
+        return self._own_a
 
     def _sides_of(self, sides: dict[str, int]) -> list[float]:
         """(N,) the goal each robot defends, cached per ends."""
