@@ -6,6 +6,8 @@ Plain data and vectorised functions, shared by the physics, the referee and the 
 
 from __future__ import annotations
 
+import importlib.util
+import os
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -13,6 +15,19 @@ import numpy as np
 from mirosot_sim.config.schema import PitchConfig
 
 CM = 0.01
+
+
+def _compiled() -> bool:
+    """numba can be imported and MIROSOT_NUMPY=1 is not set (decided once)."""
+    global _COMPILED
+    if _COMPILED is None:
+        _COMPILED = os.environ.get("MIROSOT_NUMPY", "") != "1" and (
+            importlib.util.find_spec("numba") is not None
+        )
+    return _COMPILED
+
+
+_COMPILED: bool | None = None
 
 
 @dataclass(frozen=True)
@@ -197,7 +212,25 @@ class Pitch:
     @property
     def outline(self) -> np.ndarray:
         """(16, 2) counter-clockwise boundary of the playable region: the field less its
-        corner triangles, plus both goal boxes."""
+        corner triangles, plus both goal boxes (read-only)."""
+        got = self.__dict__.get("_outline")
+        if got is None:  # the pitch is frozen: made once
+            got = self._outline_rows()
+            got.flags.writeable = False
+            self.__dict__["_outline"] = got
+        return got
+
+    def _edges(self) -> tuple[np.ndarray, np.ndarray]:
+        """The outline's vertices and each one's successor, (16, 2) each (read-only)."""
+        got = self.__dict__.get("_edge_ends")
+        if got is None:
+            a = self.outline
+            b = np.roll(a, -1, axis=0)
+            b.flags.writeable = False
+            got = self.__dict__["_edge_ends"] = (a, b)
+        return got
+
+    def _outline_rows(self) -> np.ndarray:
         hl, hw, c = self.half_length, self.half_width, self.corner
         g, d = self.goal_half_width, self.goal_depth
         return np.array(
@@ -213,8 +246,22 @@ class Pitch:
         """Signed distance (m) from (…, 2) points to the nearest wall: > 0 inside the
         playable region, < 0 inside a wall."""
         xy = np.asarray(xy, dtype=float)
-        a = self.outline
-        b = np.roll(a, -1, axis=0)
+        a, b = self._edges()
+        if _compiled():
+            from mirosot_sim import pitch_kernel
+
+            if xy.shape[-1:] != (2,):
+                raise ValueError(f"points must have shape (..., 2), got {xy.shape}")
+            out = np.empty(xy.shape[:-1])
+            pitch_kernel.wall_distance(
+                np.ascontiguousarray(xy.reshape(-1, 2)), a, b, out.reshape(-1)
+            )
+            return out
+        return self._wall_distance_numpy(xy, a, b)
+
+    @staticmethod
+    def _wall_distance_numpy(xy: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """:meth:`wall_distance` in numpy (the reference of ``pitch_kernel``)."""
         ab = b - a
         length2 = np.maximum((ab * ab).sum(-1), 1e-18)
         rel = xy[..., None, :] - a  # (…, E, 2)

@@ -35,6 +35,8 @@ from mirosot_sim.vision import Camera
 from planners.controller import ControllerConfig
 from planners.warmup import warm_up
 
+_NO_TARGETS: dict = {}  # no agent's target poses (read, never written)
+
 ProgressFn = Callable[[float, float], None]  # (sim seconds, wall seconds)
 
 # the stages of a control frame, in order, as Match.stage_seconds times them
@@ -70,6 +72,7 @@ class Match:
         self._planner_specs = {t: planners[t] for t in TEAMS}
         self._build_teams()
         self.referee = Referee(world)
+        self._nb, self._n_all = world.team_sizes["blue"], world.n_robots
         self.noise_xy = lg.match.vision_noise_mm / 1000.0
         self.noise_th = math.radians(lg.match.vision_noise_deg)
         self.preset = lg.preset.name
@@ -289,7 +292,7 @@ class Match:
         clock = time.perf_counter
         t0 = clock()
         before = world.state()
-        nb = world.team_sizes["blue"]
+        nb, n_all = self._nb, self._n_all
         if self._camera is None:
             robots, ball = self._observe(before)
             split = {"blue": (robots[:nb], robots[nb:]), "yellow": (robots[nb:], robots[:nb])}
@@ -299,40 +302,41 @@ class Match:
             split = {"blue": (seen[0][:nb], seen[0][nb:]), "yellow": (seen[1][nb:], seen[1][:nb])}
             balls = {"blue": seen_ball[0], "yellow": seen_ball[1]}
         # a team whose every robot is driven by wheel commands needs no planning at all
-        playing = [t for t in TEAMS if over is None or not over.drives_all(t, world.team_sizes[t])]
-        teams = [self.teams[t] for t in playing]
-        targets = {} if over is None else over.targets
+        sizes, teams = world.team_sizes, self.teams
+        playing = TEAMS if over is None else [t for t in TEAMS if not over.drives_all(t, sizes[t])]
+        targets = _NO_TARGETS if over is None else over.targets
+        game, sides = ref.game, ref.sides
         t1 = clock()
         # a team on one compiled Bézier-family planner does its whole frame in one call
         # (timed as planning); the others prepare, plan together and drive
-        fused = [t for t, team in zip(playing, teams, strict=True) if team.fused]
-        stepwise = [t for t in playing if t not in fused]
-        plans = [
-            self.teams[t].prepare(*split[t], balls[t], ref.sides[t], targets.get(t), game=ref.game)
-            for t in stepwise
-        ]
+        stepwise, plans = [], []
+        for t in playing:
+            if not teams[t].fused:
+                stepwise.append(t)
+                plans.append(
+                    teams[t].prepare(*split[t], balls[t], sides[t], targets.get(t), game=game)
+                )
         wheels = {}
         t2 = clock()
-        for t in fused:
-            wheels[t] = self.teams[t].frame(
-                *split[t], balls[t], ref.sides[t], targets.get(t), game=ref.game,
-                dt=world.control_dt,
-            )[1]  # fmt: skip
+        for t in playing:
+            if teams[t].fused:
+                wheels[t] = teams[t].frame(
+                    *split[t], balls[t], sides[t], targets.get(t), game=game, dt=world.control_dt
+                )[1]
         if plans:
-            # both teams' robots in as few planner calls as possible
-            plan_teams([self.teams[t] for t in stepwise], plans)
+            plan_teams([teams[t] for t in stepwise], plans)  # in as few calls as possible
         t3 = clock()
         if plans:
             wheels.update(
                 zip(stepwise, drive(self.controller, plans, world.control_dt), strict=True)
             )
         t4 = clock()
-        setpoints = np.zeros((world.n_robots, 2))
+        setpoints = np.zeros((n_all, 2))
         for t, o in (("blue", 0), ("yellow", nb)):
             if t in wheels:
-                setpoints[o : o + world.team_sizes[t]] = wheels[t]
+                setpoints[o : o + sizes[t]] = wheels[t]
             else:
-                self.teams[t].last = None  # no plan: the agent drives all of it
+                teams[t].last = None  # no plan: the agent drives all of it
             if over is not None and t in over.wheels:
                 idx, vals = over.wheels[t]
                 setpoints[o + idx] = vals
@@ -345,7 +349,11 @@ class Match:
         after = world.state()
         t5 = clock()
         self.stats.update(
-            before, after, ref.sides, world.contacts, {t: self.teams[t].last for t in TEAMS}
+            before,
+            after,
+            sides,
+            world.contacts,
+            {"blue": teams["blue"].last, "yellow": teams["yellow"].last},
         )
         t6 = clock()
         events = ref.update(after)
@@ -357,9 +365,13 @@ class Match:
         t7 = clock()
         self.wall_seconds += t7 - t0
         stage = self.stage_seconds  # a handful of clock reads: well under 1 µs a frame
-        marks = (t0, t1, t2, t3, t4, t5, t6, t7)
-        for k, name in enumerate(STAGES):
-            stage[name] += marks[k + 1] - marks[k]
+        stage["observe"] += t1 - t0
+        stage["prepare"] += t2 - t1
+        stage["plan"] += t3 - t2
+        stage["drive"] += t4 - t3
+        stage["physics"] += t5 - t4
+        stage["stats"] += t6 - t5
+        stage["referee"] += t7 - t6
         return events
 
     def run(self, seconds: float | None = None, progress: ProgressFn | None = None) -> MatchResult:

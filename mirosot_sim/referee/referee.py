@@ -109,6 +109,21 @@ class Referee:
         )
         self._started = False
         self._reset_match()
+        self._clocks_idle = True  # no area law's clock running
+        # the area counts compiled where the world's substeps are (the same switch)
+        self._area_kernel = None
+        if world.compiled:
+            from mirosot_sim.referee import areas_kernel
+
+            self._area_kernel = areas_kernel.area_counts
+            self._area_p = np.array(
+                [self._area_x, self._area_hw, self._pen_reach, self._pen_front, self._pen_hw,
+                 self._arc_depth, self._arc_half_width]
+            )  # fmt: skip
+            self._area_out = np.zeros((3, 2), dtype=np.int64)
+            rows = np.zeros((self._n, 6))
+            rows.flags.writeable = False  # as snapshots' rows, viewed as centres
+            self._area_kernel(rows[:, :2], self._own, self._nb, self._area_p, self._area_out)
 
     # --- public state --------------------------------------------------------------------
 
@@ -243,6 +258,7 @@ class Referee:
         self._area_since: dict[str, dict[str, float | None]] = {
             law: {"blue": None, "yellow": None} for law in ("goal_area", "penalty_area", "attack")
         }
+        self._clocks_idle = True
         xy = s.all_robots()[:, :2]
         if placed is None:
             self._anchor = xy.copy()
@@ -332,7 +348,19 @@ class Referee:
 
     def _areas(self, xy: np.ndarray, t: float, by: float) -> list[Event]:
         """Law 8 (penalty kicks) and the attackers' goal kick, from robot centres."""
-        goal_area, penalty_area, attack = self._area_counts(xy)
+        if self._area_kernel is not None:
+            out = self._area_out
+            self._area_kernel(xy, self._own, self._nb, self._area_p, out)
+            goal_area, penalty_area, attack = out.tolist()
+        else:
+            goal_area, penalty_area, attack = self._area_counts(xy)
+        if (
+            self._clocks_idle
+            and max(goal_area) <= self._crowd_max
+            and max(penalty_area) <= self._pen_max
+            and max(attack) <= self._att_max
+        ):
+            return []  # nobody breaks a law now, nor has been
         laws_now = (  # (law, robots in its area per team, most allowed, seconds)
             ("goal_area", goal_area, self._crowd_max, self._crowd_s),
             ("penalty_area", penalty_area, self._pen_max, self._pen_s),
@@ -350,6 +378,9 @@ class Referee:
                     since = clocks[team] = t
                 if due is None and t - since >= seconds - _EPS:
                     due = (law, team, count)  # the first due, in the order of laws_now
+        self._clocks_idle = all(
+            c is None for clocks in self._area_since.values() for c in clocks.values()
+        )
         if due is None:
             return []
         law, team, count = due

@@ -140,3 +140,7 @@ def test_the_referees_area_counts_are_the_laws_geometry(match):
             assert goal_area[k] == np.count_nonzero(ga[part])
             assert penalty_area[k] == np.count_nonzero(pa[part])
             assert attack[k] == np.count_nonzero(at[part])
+        if ref._area_kernel is not None:  # the compiled counts are the plain floats'
+            out = np.zeros((3, 2), dtype=np.int64)
+            ref._area_kernel(xy, own, ref._nb, ref._area_p, out)
+            assert out.tolist() == [goal_area, penalty_area, attack]
