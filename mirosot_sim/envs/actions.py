@@ -45,6 +45,9 @@ class ActionType:
                 f"action must be an array of shape {self.shape} ({self.layout} per robot), "
                 f"got {action!r}"
             ) from None
+        if a.shape == self.shape and math.isfinite(float(a.sum())):  # all finite: the fast path
+            rows = a.reshape(len(self.robots), self.width)
+            return np.minimum(np.maximum(rows, -1.0), 1.0)
         if a.shape != self.shape:
             raise ValueError(
                 f"action must have shape {self.shape} ({self.layout} for each of "

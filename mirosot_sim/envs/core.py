@@ -19,6 +19,7 @@ from mirosot_sim.envs.rewards import RewardTracker
 from mirosot_sim.match import Command, Match
 from mirosot_sim.physics import World
 from mirosot_sim.state import TEAMS
+from mirosot_sim.vision.blur import blur
 
 
 def league_config(cfg: EnvConfig) -> LeagueConfig:
@@ -70,9 +71,7 @@ class Camera:
         if self.xy > 0 or self.th > 0:
             robots, ball = robots.copy(), ball.copy()
             noise = rng.standard_normal((len(robots) + 1, 3))
-            robots[:, :2] += noise[:-1, :2] * self.xy
-            robots[:, 2] += noise[:-1, 2] * self.th
-            ball[:2] += noise[-1, :2] * self.xy
+            blur(robots, ball, noise, self.xy, self.th)
         return robots, ball, wheels
 
 

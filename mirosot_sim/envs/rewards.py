@@ -56,6 +56,7 @@ class RewardTracker:
 
     def __init__(self, match: Match, team: str, driven: list[int], weights: RewardWeights):
         self.match, self.team, self.driven = match, team, np.array(driven, dtype=int)
+        self._driven = [int(i) for i in driven]
         self.other = TEAMS[1 - TEAMS.index(team)]
         self.w = weights
         self.wmax2 = match.world.robot.max_wheel_speed**2
@@ -82,15 +83,16 @@ class RewardTracker:
         hitting point, its heading alignment), m and unitless."""
         s = self.match.world.state()
         gx = -self.match.referee.sides[self.team] * self.match.world.pitch.half_length
-        bx, by = float(s.ball[0]), float(s.ball[1])
-        r = s.robots[self.team][self.driven]
-        d = np.hypot(r[:, 0] - bx, r[:, 1] - by)
+        bx, by = s.ball.tolist()[:2]
+        rows = s.robots[self.team].tolist()  # plain floats: a team has a handful of robots
+        driven = [rows[i] for i in self._driven]
+        d = min(math.hypot(r[0] - bx, r[1] - by) for r in driven)
         to_goal = math.hypot(gx - bx, by)
         ux, uy = ((gx - bx) / to_goal, -by / to_goal) if to_goal > 1e-9 else (1.0, 0.0)
-        x, y, th = float(r[0, 0]), float(r[0, 1]), float(r[0, 2])
+        x, y, th = driven[0][:3]
         hit = math.hypot(bx - self.reach * ux - x, by - self.reach * uy - y)
         align = abs(math.cos(th) * ux + math.sin(th) * uy) * max(0.0, 1.0 - hit / NEAR)
-        return to_goal, float(d.min()), hit, align
+        return to_goal, d, hit, align
 
     def frame(self, events) -> None:
         """Count one played frame: its referee events and the driven robots' set-points."""

@@ -73,6 +73,9 @@ class Match:
         self._build_teams()
         self.referee = Referee(world)
         self._nb, self._n_all = world.team_sizes["blue"], world.n_robots
+        from mirosot_sim.vision.blur import blur  # here: it imports numba
+
+        self._blur = blur
         self.noise_xy = lg.match.vision_noise_mm / 1000.0
         self.noise_th = math.radians(lg.match.vision_noise_deg)
         self.preset = lg.preset.name
@@ -250,9 +253,7 @@ class Match:
         robots, ball = s.all_robots().copy(), s.ball.copy()
         if self.noise_xy > 0 or self.noise_th > 0:
             noise = self.rng.standard_normal((len(robots) + 1, 3))
-            robots[:, :2] += noise[:-1, :2] * self.noise_xy
-            robots[:, 2] += noise[:-1, 2] * self.noise_th
-            ball[:2] += noise[-1, :2] * self.noise_xy
+            self._blur(robots, ball, noise, self.noise_xy, self.noise_th)
         return robots, ball
 
     @property
