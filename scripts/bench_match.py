@@ -143,6 +143,7 @@ def preparation(args: argparse.Namespace, league: LeagueConfig, seed: int) -> No
     frames = []
     match = Match.from_config(league, blue=args.blue, yellow=args.yellow, seed=seed)
     for team in match.teams.values():
+        team._fused = None  # step by step, so that prepare sees every frame
         spy = team.prepare
 
         def record(own, others, ball, side, targets=None, *, game=None, team=team, spy=spy):
@@ -170,6 +171,28 @@ def preparation(args: argparse.Namespace, league: LeagueConfig, seed: int) -> No
         f"team preparation, 60 s of seed {seed}'s frames replayed: compiled {fast:.1f} µs a "
         f"frame (both teams), Python {ref:.1f} µs (x{ref / fast:.1f})"
     )
+
+    def whole(fused: bool) -> float:
+        best = math.inf
+        dt = 1.0 / league.physics.control_hz
+        for _ in range(3):
+            teams = Match.from_config(league, blue=args.blue, yellow=args.yellow, seed=seed).teams
+            if not fused:
+                for team in teams.values():
+                    team._fused = None
+            t0 = time.perf_counter()
+            for name, own, others, ball, side, game in frames:
+                teams[name].frame(own, others, ball, side, game=game, dt=dt)
+            best = min(best, time.perf_counter() - t0)
+        return 1e6 * best / (len(frames) / 2)
+
+    teams = Match.from_config(league, blue=args.blue, yellow=args.yellow, seed=seed).teams
+    if any(t.fused for t in teams.values()):
+        one, three = whole(True), whole(False)
+        print(
+            f"team frame (prepare, plan, control), the same frames: one compiled call "
+            f"{one:.1f} µs a frame (both teams), three steps {three:.1f} µs (x{three / one:.1f})"
+        )
 
 
 def main() -> None:
