@@ -56,6 +56,8 @@ class TeamStats:
     paths_not_clear: int = 0  # of those, paths the planner marked not clear
     not_clear_share: float = 0.0  # paths_not_clear / paths
     own_goal_area_s: float = 0.0  # robot-seconds its field robots' centres were in its goal area
+    # µs a robot a frame: its planning; for a team fused into one compiled frame
+    # (Team.frame), that call's whole time (preparation, planning, control)
     planner_us_per_replan: float = 0.0
     replans: int = 0
 

@@ -30,7 +30,8 @@ from planners.bezier_planner import BezierPlanner, _lams
 
 @dataclass
 class PlannerClock:
-    """Wall time spent planning, for the match statistics."""
+    """Wall time spent planning, for the match statistics (a fused team's whole frame:
+    :meth:`Team.frame`)."""
 
     seconds: float = 0.0
     replans: int = 0
