@@ -345,7 +345,7 @@ class Match:
             self._perception.sent(setpoints)
         if self._radio is not None:  # on their way: these act delay_frames from now
             setpoints = self._radio.send(setpoints)
-        world.set_all_wheel_speeds(setpoints)
+        world._set_commands(setpoints)  # (N, 2) float64, made here
         world.step(1)
         after = world.state()
         t5 = clock()

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from types import MappingProxyType
 
 import numpy as np
 
@@ -46,6 +47,8 @@ class ContactLog:
 
     def take(self) -> Contacts:
         """The contacts since the last call, as a snapshot; the log starts afresh."""
+        if not (self.begins or self.ends or self.impulse or self.touching):
+            return NO_CONTACTS  # the usual frame: nothing touched (the log is clear)
         out = Contacts(
             begins=tuple(self.begins),
             ends=tuple(self.ends),
@@ -71,6 +74,10 @@ class Contacts:
     def ball_touches(self) -> list[int]:
         """Robots whose contact with the ball began during the step, in order."""
         return [b for a, b, _ in self.begins if a == BALL]
+
+
+# a step in which nothing touched (shared: its impulses a read-only mapping)
+NO_CONTACTS = Contacts(impulse=MappingProxyType({}))  # type: ignore[arg-type]
 
 
 def _pair(arbiter) -> tuple[int, int]:

@@ -423,6 +423,15 @@ class World:
         np.clip(speeds, -m, m, out=self._cmd[o : o + n])
         self._state = None
 
+    def _set_commands(self, speeds: np.ndarray) -> None:
+        """:meth:`set_all_wheel_speeds` for a caller whose set-points are an (N, 2) float64
+        array (a match's): only the finite check (which raises as it does there)."""
+        if not math.isfinite(float(speeds.sum())):
+            self.set_all_wheel_speeds(speeds)  # raises, naming the robot
+        m = self.robot.max_wheel_speed
+        np.clip(speeds, -m, m, out=self._cmd)
+        self._state = None
+
     def set_all_wheel_speeds(self, speeds: np.ndarray) -> None:
         """Set-points of every robot, blue first: (n_blue + n_yellow, 2) [left, right] rad/s."""
         speeds = np.asarray(speeds, dtype=float)
