@@ -77,7 +77,9 @@ class Handles:
         try:
             from pymunk._chipmunk_cffi import ffi, lib
 
-            if not io.fast:
+            if not io.fast or ffi.offsetof("pmFloatArray", "num") != 0:
+                return  # not the batch arrays this reads (their count first, an int)
+            if ffi.typeof("pmFloatArray").fields[0][1].type != ffi.typeof("int"):
                 return
 
             def addr(x) -> int:
