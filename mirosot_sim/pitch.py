@@ -6,28 +6,14 @@ Plain data and vectorised functions, shared by the physics, the referee and the 
 
 from __future__ import annotations
 
-import importlib.util
-import os
 from dataclasses import dataclass, fields
 
 import numpy as np
 
+from mirosot_sim.compiled import available as _compiled
 from mirosot_sim.config.schema import PitchConfig
 
 CM = 0.01
-
-
-def _compiled() -> bool:
-    """numba can be imported and MIROSOT_NUMPY=1 is not set (decided once)."""
-    global _COMPILED
-    if _COMPILED is None:
-        _COMPILED = os.environ.get("MIROSOT_NUMPY", "") != "1" and (
-            importlib.util.find_spec("numba") is not None
-        )
-    return _COMPILED
-
-
-_COMPILED: bool | None = None
 
 
 @dataclass(frozen=True)

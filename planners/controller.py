@@ -279,20 +279,27 @@ class WheelSpeedController:
             raise ValueError(f"meas must be float64 of shape ({B}, 6), got {meas.shape}")
         return self._command(st, meas, dt)
 
+    def kernel_params(self) -> np.ndarray:
+        """The compiled controller's parameter vector (``controller_kernel``), built once:
+        the config is frozen."""
+        fp = self.__dict__.get("_kernel_params")
+        if fp is None:
+            from . import controller_kernel
+
+            fp = self.__dict__["_kernel_params"] = controller_kernel.controller_params(self.config)
+        return fp
+
     def _command(self, st, meas: np.ndarray, dt: float) -> np.ndarray:
         B = st.s.shape[0]
-        meas = _finite(meas)
-        arrive = meas[:, 5]  # clipped to [0, max speed] (two ufuncs: np.clip costs 2 µs more)
-        np.minimum(np.maximum(arrive, 0.0, out=arrive), self.config.max_speed, out=arrive)
         if accel.enabled():
             from . import controller_kernel
 
-            fp = self.__dict__.get("_kernel_params")
-            if fp is None:  # the config is frozen: build the vector once
-                fp = self.__dict__["_kernel_params"] = controller_kernel.controller_params(
-                    self.config
-                )
-            return controller_kernel.command_compiled(fp, st, meas, float(dt))
+            meas = np.ascontiguousarray(meas)
+            controller_kernel.sanitise(meas, self.config.max_speed)
+            return controller_kernel.command_compiled(self.kernel_params(), st, meas, float(dt))
+        meas = _finite(meas)
+        arrive = meas[:, 5]  # clipped to [0, max speed] (two ufuncs: np.clip costs 2 µs more)
+        np.minimum(np.maximum(arrive, 0.0, out=arrive), self.config.max_speed, out=arrive)
         poses, v, w, va = meas[:, :3], meas[:, 3], meas[:, 4], meas[:, 5]
         out = np.empty((B, 2))
         for b in range(B):

@@ -155,6 +155,18 @@ def command(fp, pts, s, kap, hd, count, goal, face, tight, blocked, run_in, meas
         )
 
 
+@_jit
+def sanitise(meas, top_speed):
+    """The controller's inputs made safe in place: (B, 6) measurements with NaN and
+    infinities set to 0 and the arrival speeds (column 5) clipped to [0, top_speed] m/s
+    (``controller._finite`` and the clip in ``WheelSpeedController._command``)."""
+    for b in range(meas.shape[0]):
+        for c in range(6):
+            if not np.isfinite(meas[b, c]):
+                meas[b, c] = 0.0
+        meas[b, 5] = min(max(meas[b, 5], 0.0), top_speed)
+
+
 def controller_params(cfg) -> np.ndarray:
     """The parameter vector of :func:`command` for a ControllerConfig."""
     fp = np.array(

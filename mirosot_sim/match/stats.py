@@ -296,18 +296,16 @@ class StatsKeeper:
         return self._mask
 
     def _own_array(self, sides: dict[str, int]) -> np.ndarray:
-        """(N,) float the goal each robot defends, cached per ends (the kernel's input)."""
-        key = (sides["blue"], sides["yellow"])
-        if self.__dict__.get("_own_key_a") != key:
-            self._own_a = np.array(self._sides_of(sides))
-            self._own_key_a = key
+        """:meth:`_sides_of` as an (N,) float array (the kernel's input)."""
+        self._sides_of(sides)
         return self._own_a
 
     def _sides_of(self, sides: dict[str, int]) -> list[float]:
-        """(N,) the goal each robot defends, cached per ends."""
+        """(N,) the goal each robot defends, cached per ends (also as an array)."""
         key = (sides["blue"], sides["yellow"])
         if self._own_key != key:
             self._own = [float(key[0] if o == 0 else key[1]) for o in self._owner_of]
+            self._own_a = np.array(self._own)
             self._own_key = key
         return self._own
 

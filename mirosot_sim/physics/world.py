@@ -5,7 +5,6 @@ from __future__ import annotations
 import copy
 import math
 import numbers
-import os
 import pickle
 from pathlib import Path
 
@@ -13,6 +12,7 @@ import numpy as np
 import pymunk
 import pymunk.batch as pb
 
+from mirosot_sim.compiled import available
 from mirosot_sim.config import GRAVITY, LeagueConfig, load_league
 from mirosot_sim.formation import formation_poses
 from mirosot_sim.physics import contacts as contact_log
@@ -51,13 +51,7 @@ BALL, ROBOT, WALL, GOAL_BACK = 1, 2, 3, 4
 
 def _compiled_default() -> bool:
     """Compiled substeps unless MIROSOT_NUMPY=1 or numba cannot be imported."""
-    if os.environ.get("MIROSOT_NUMPY", "") == "1":
-        return False
-    try:
-        import numba  # noqa: F401
-    except ImportError:
-        return False
-    return True
+    return available()
 
 
 class World:
@@ -501,13 +495,13 @@ class World:
                         h.ptrs, *h.counts, snap, kcols, params, wheel, cmd, per_wheel, out,
                         log.clock, t0, k,
                     )  # fmt: skip
-                    k = 0
-                for j in range(k):
-                    fill(snap, kcols, params, wheel, cmd, per_wheel, out)
-                    write()
-                    log.t = t0 + j * dt
-                    space_step(dt)
-                    read()
+                else:
+                    for j in range(k):
+                        fill(snap, kcols, params, wheel, cmd, per_wheel, out)
+                        write()
+                        log.t = t0 + j * dt
+                        space_step(dt)
+                        read()
             kernels.rolling_wheels(snap, *cols, half, wheel, ws.radius, ws.rolls, self._reading)
             return
         with self._stepper as space_step:

@@ -17,7 +17,7 @@ from mirosot_sim.team import prepare_kernel
 from mirosot_sim.team.prepare_kernel import prepare
 from planners import accel, bezier_kernel, controller_kernel
 from planners.bezier_kernel import plan
-from planners.controller_kernel import command
+from planners.controller_kernel import command, sanitise
 
 # the three kernels are frozen into this module's cached machine code, and what they
 # depend on with them (their own guards list it)
@@ -40,9 +40,9 @@ def team_frame(
     """``prepare_kernel.prepare`` (the first eleven arguments), then ``bezier_kernel.plan``
     of its requests with the faces each robot drove on last (``faces``, read only) into
     the PathBatch arrays ``goals_out`` … ``ctrl``, then ``controller_kernel.command`` of
-    those paths into ``wheels`` (n, 2) rad/s, with the arrival speeds clipped to
-    [0, top_speed] m/s and non-finite measurements zeroed as the controller does. Returns
-    what ``prepare`` returns."""
+    those paths into ``wheels`` (n, 2) rad/s, its measurements made safe by
+    ``controller_kernel.sanitise`` as the controller's are. Returns what ``prepare``
+    returns."""
     goals, arrive, run_in, starts, obstacles, touch, keep, striker = prepare(
         own, others, ball, side, tp, game, state, back_to, striker, idx, poses
     )
@@ -51,23 +51,13 @@ def team_frame(
         goals_out, points, trio, per, ints, ctrl,
     )  # fmt: skip
     n, M = own.shape[0], points.shape[1]
-    meas = np.empty((n, 6))
-    finite = True
+    meas = np.empty((n, 6))  # as drive() builds them
     for i in range(n):
         for c in range(4):
             meas[i, c] = starts[i, c]
         meas[i, 4] = own[i, 5]
         meas[i, 5] = arrive[i]
-        for c in range(6):
-            if not np.isfinite(meas[i, c]):
-                finite = False
-    if not finite:  # as the controller's _finite: NaN and infinities to 0
-        for i in range(n):
-            for c in range(6):
-                if not np.isfinite(meas[i, c]):
-                    meas[i, c] = 0.0
-    for i in range(n):
-        meas[i, 5] = min(max(meas[i, 5], 0.0), top_speed)
+    sanitise(meas, top_speed)
     count = np.full(n, M, dtype=np.int64)  # rows are padded: every sample is valid
     command(
         cfp, points, trio[0], trio[1], trio[2], count, goals_out, ints[2], per[1], per[2],

@@ -499,6 +499,20 @@ _NO_IDX = np.zeros(0, dtype=np.intp)
 _NO_POSES = np.zeros((0, 4))
 
 
+def _warm_scenes(n: int) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """(own, others, ball) to compile a team kernel on: writable, as a match's copies, and
+    read-only, as world snapshots (two signatures)."""
+    rows = np.zeros((n, 6))
+    rows[:, 0] = np.linspace(-0.5, 0.5, n)
+    out = []
+    for writeable in (True, False):
+        own, others, ball = rows.copy(), rows.copy(), np.zeros(4)
+        for a in (own, others, ball):
+            a.flags.writeable = writeable
+        out.append((own, others, ball))
+    return out
+
+
 def _compiled_preparation(team: Team) -> tuple:
     """(prepare_kernel, the team's numbers, a cache of game-state vectors), the kernel
     called once so that it is compiled (or loaded from numba's cache) before any clock
@@ -507,12 +521,7 @@ def _compiled_preparation(team: Team) -> tuple:
 
     tp = kernel.team_params(team)
     n = team.n
-    rows = np.zeros((n, 6))
-    rows[:, 0] = np.linspace(-0.5, 0.5, n)
-    for writeable in (True, False):  # a match's copies, and world snapshots (read-only)
-        own, others, ball = rows.copy(), rows.copy(), np.zeros(4)
-        for a in (own, others, ball):
-            a.flags.writeable = writeable
+    for own, others, ball in _warm_scenes(n):
         kernel.prepare(
             own, others, ball, -1.0, tp, kernel.PLAY_VECTOR, team._state.copy(),
             team._back_to.copy(), -1, _NO_IDX, _NO_POSES,
@@ -530,24 +539,17 @@ def _compiled_frame(team: Team) -> tuple | None:
     if not isinstance(planner, BezierPlanner):
         return None
     from mirosot_sim.team import frame_kernel as fk
-    from planners import controller_kernel
     from planners.bezier_kernel import batch_buffers, planner_inputs
 
     n = team.n
     inputs = planner_inputs(planner, _lams(((planner.config.lam_value, n),)))
-    cfg = team.controller.config
-    cfp, top = controller_kernel.controller_params(cfg), float(cfg.max_speed)
+    cfp, top = team.controller.kernel_params(), float(team.controller.config.max_speed)
     kernel, tp, _ = team._kernel
     _, _, M, N, rows, stacks, _ = inputs
     fp, ip = inputs[0], inputs[1]
-    own = np.zeros((n, 6))
-    own[:, 0] = np.linspace(-0.5, 0.5, n)
-    for writeable in (True, False):  # as _compiled_preparation
-        a, b, ball = own.copy(), own.copy(), np.zeros(4)
-        for x in (a, b, ball):
-            x.flags.writeable = writeable
+    for own, others, ball in _warm_scenes(n):
         fk.team_frame(
-            a, b, ball, -1.0, tp, kernel.PLAY_VECTOR, team._state.copy(),
+            own, others, ball, -1.0, tp, kernel.PLAY_VECTOR, team._state.copy(),
             team._back_to.copy(), -1, _NO_IDX, _NO_POSES, team._faces.copy(), rows, stacks,
             fp, ip, cfp, top, 1 / 60, *batch_buffers(n, M, N), np.empty((n, 2)),
         )  # fmt: skip

@@ -9,10 +9,9 @@ frame's sizes four numpy slice updates cost ~5 µs, this ~0.3.
 
 from __future__ import annotations
 
-import importlib.util
-import os
-
 import numpy as np
+
+from mirosot_sim.compiled import available
 
 
 def blur_numpy(robots: np.ndarray, ball: np.ndarray, noise: np.ndarray, xy: float, th: float):
@@ -23,7 +22,7 @@ def blur_numpy(robots: np.ndarray, ball: np.ndarray, noise: np.ndarray, xy: floa
     ball[:2] += noise[-1, :2] * xy
 
 
-if os.environ.get("MIROSOT_NUMPY", "") != "1" and importlib.util.find_spec("numba") is not None:
+if available():
     import numba
 
     @numba.njit(cache=True, nogil=True, error_model="numpy")
