@@ -11,6 +11,14 @@ for the keeper on its goal line, mirosot_sim.team.keeper, branch keep).
 A change that is meant to alter play (team play, physics) changes these digests too:
 re-make them with ``python tests/match/test_ideal_unchanged.py`` on the code whose play
 is the reference, and say so in the commit.
+
+The match's digest also depends on the CPU: numpy (and numba's libm) pick SIMD code paths
+by the machine's features, and their sines and square roots differ in the last bit
+between them (the world's digest does not: chipmunk is plain C). The same commit
+(b4631a0, where the digests below were made) gives the second match digest on an AMD
+EPYC with AVX2 and no AVX-512. Each machine kind's reference is kept: a digest matching
+none of them is a change of play, or a new kind of machine (then re-make the digests on
+it at a commit whose play is the reference, and add them).
 """
 
 from __future__ import annotations
@@ -25,15 +33,21 @@ from mirosot_sim.config import load_league, with_preset
 from mirosot_sim.match import Match
 from mirosot_sim.state import TEAMS
 
-# (world, match) digests: compiled kernels, and MIROSOT_NUMPY=1
+# (world, the match's on each kind of machine) digests: compiled kernels, MIROSOT_NUMPY=1
 DIGESTS = {
     "compiled": (
         "2f5926071e3e7a475fa85992a63019f17e15b0ecd4e0f8ae8702e86e9160e25f",
-        "6f97548d23dc41c6c629ff7fa8fd768b7807f315e8e4e25959921ca6e0ba6e27",
+        (
+            "6f97548d23dc41c6c629ff7fa8fd768b7807f315e8e4e25959921ca6e0ba6e27",
+            "ceea198b1ac371ebc02ee382b500275d57ec01ff3ef082c2d9c757ca2ec81afc",  # AVX2
+        ),
     ),
     "numpy": (
         "4710f2d1f258db1070529b3cb76ced24fcc09ef25f1ab794b8e0a6838d019712",
-        "1e166ae30ed0f5fed9a285882eda7bfb08a2b16f5b438ef497a329c4f2ccb7c2",
+        (
+            "1e166ae30ed0f5fed9a285882eda7bfb08a2b16f5b438ef497a329c4f2ccb7c2",
+            "16297d1dc9775adee18c26e6cf332aee099158cfb11e92094f0402bde26b6a80",  # AVX2
+        ),
     ),
 }
 
@@ -80,7 +94,8 @@ def test_the_ideal_world_steps_bit_for_bit_as_before():
 
 def test_an_ideal_match_plays_bit_for_bit_as_before():
     lg = with_preset(load_league("small"), "ideal")
-    assert match_digest(lg) == DIGESTS[_code()][1]
+    digest = match_digest(lg)
+    assert digest in DIGESTS[_code()][1], f"match digest {digest}: play changed (see above)"
 
 
 if __name__ == "__main__":
