@@ -3,7 +3,10 @@
 from __future__ import annotations
 
 import copy
+import multiprocessing as mp
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -57,7 +60,7 @@ class Played:
     placements included): robot centres (F, N, 2), the ball (F, 2), the largest wheel
     set-point of each robot (F, N) and each team's roles (F, N) as planned for the step."""
 
-    match: Match
+    match: SimpleNamespace  # .world: the facts of the match's world the tests read
     result: object
     robots: np.ndarray
     ball: np.ndarray
@@ -65,33 +68,44 @@ class Played:
     roles: np.ndarray
 
 
+def _play(seed: int) -> Played:
+    """One 2-minute 5-a-side match, bezier_like against straight, with traces; the world
+    kept as the facts the tests read of it (a forked worker sends back no live world)."""
+    match = Match.from_config("middle", blue="bezier_like", yellow="straight", seed=seed)
+    w = match.world
+    robots, ball, effort, roles = [], [], [], []
+    for _ in range(int(120.0 / w.control_dt)):
+        match.step()
+        s = w.state()
+        robots.append(s.all_robots()[:, :2].copy())
+        ball.append(s.ball[:2].copy())
+        cmd = np.concatenate([s.commands["blue"], s.commands["yellow"]])
+        effort.append(np.abs(cmd).max(axis=1))
+        roles.append([int(r) for t in ("blue", "yellow") for r in match.teams[t].last.roles])
+    world = SimpleNamespace(
+        league=w.league,
+        control_dt=w.control_dt,
+        team_sizes=dict(w.team_sizes),
+        robot=w.robot,
+        pitch=w.pitch,
+        ball_radius=w.ball_radius,
+    )
+    return Played(
+        SimpleNamespace(world=world),
+        match.result(),
+        np.array(robots),
+        np.array(ball),
+        np.array(effort),
+        np.array(roles),
+    )
+
+
 @pytest.fixture(scope="module")
 def matches():
-    """Ten 2-minute 5-a-side matches, bezier_like against straight, with traces."""
-    out = []
-    for seed in SEEDS:
-        match = Match.from_config("middle", blue="bezier_like", yellow="straight", seed=seed)
-        w = match.world
-        robots, ball, effort, roles = [], [], [], []
-        for _ in range(int(120.0 / w.control_dt)):
-            match.step()
-            s = w.state()
-            robots.append(s.all_robots()[:, :2].copy())
-            ball.append(s.ball[:2].copy())
-            cmd = np.concatenate([s.commands["blue"], s.commands["yellow"]])
-            effort.append(np.abs(cmd).max(axis=1))
-            roles.append([int(r) for t in ("blue", "yellow") for r in match.teams[t].last.roles])
-        out.append(
-            Played(
-                match,
-                match.result(),
-                np.array(robots),
-                np.array(ball),
-                np.array(effort),
-                np.array(roles),
-            )  # fmt: skip
-        )
-    return out
+    """Ten 2-minute 5-a-side matches, bezier_like against straight, with traces: two at a
+    time (each depends on its seed alone, so the order of the workers changes nothing)."""
+    with ProcessPoolExecutor(max_workers=2, mp_context=mp.get_context("fork")) as pool:
+        return list(pool.map(_play, SEEDS))
 
 
 def test_goals_are_scored(matches):
