@@ -56,11 +56,12 @@ def test_from_kick_off_the_striker_reaches_the_ball_within_5_s():
 
 @dataclass
 class Played:
-    """A played match and its per-frame traces, taken after each step (the referee's
-    placements included): robot centres (F, N, 2), the ball (F, 2), the largest wheel
-    set-point of each robot (F, N) and each team's roles (F, N) as planned for the step."""
+    """A played match: its world's facts, its result and its per-frame traces, taken
+    after each step (the referee's placements included): robot centres (F, N, 2), the
+    ball (F, 2), the largest wheel set-point of each robot (F, N) and each team's roles
+    (F, N) as planned for the step."""
 
-    match: SimpleNamespace  # .world: the facts of the match's world the tests read
+    world: SimpleNamespace  # the facts of the match's world the tests read
     result: object
     robots: np.ndarray
     ball: np.ndarray
@@ -91,7 +92,7 @@ def _play(seed: int) -> Played:
         ball_radius=w.ball_radius,
     )
     return Played(
-        SimpleNamespace(world=world),
+        world,
         match.result(),
         np.array(robots),
         np.array(ball),
@@ -127,7 +128,7 @@ def test_no_robot_stays_pinned_longer_than_the_free_ball_time(matches):
     its being pinned; a robot it places has its motors stopped, so it is not driven in that
     frame. No excuse for a restart elsewhere."""
     for m in matches:
-        rules, dt = m.match.world.league.rules, m.match.world.control_dt
+        rules, dt = m.world.league.rules, m.world.control_dt
         window = int(round((rules.stalemate_seconds + 0.5) / dt))
         radius = rules.stuck_radius_cm / 100
         trace, effort = m.robots, m.effort
@@ -141,7 +142,7 @@ def test_no_robot_stays_pinned_longer_than_the_free_ball_time(matches):
 def test_statistics_are_what_the_match_did(matches):
     """Each figure against the traces, the referee's log or the configured robot."""
     for m in matches:
-        result, w = m.result, m.match.world
+        result, w = m.result, m.world
         seconds, dt = result.sim_seconds, w.control_dt
         nb = w.team_sizes["blue"]
         kinds = [(e["kind"], e["team"]) for e in result.events]
