@@ -9,7 +9,11 @@ Wilson intervals, the time to the touch, robot contacts per trial, distance driv
 time per replan and the count of each failure.
 
     python scripts/bench_strike.py [--trials 200] [--families open,wall] [--workers 2]
-                                   [--preset ideal|real]
+                                   [--preset ideal|real] [--breakdown] [--failures F.csv]
+
+``--breakdown``: ok@30° per kind of scene (the ball at rest or rolling, how many other
+robots), to see where a planner loses. ``--failures F.csv``: every trial that did not
+succeed at 30° (planner, family, seed, outcome, angle), to replay one by its seed.
 
 ``--preset real``: the striker sees through its camera and estimator and drives through
 the radio's delay and the torque-limited motors of a robot of its own (README: presets).
@@ -18,6 +22,7 @@ the radio's delay and the torque-limited motors of a robot of its own (README: p
 from __future__ import annotations
 
 import argparse
+import csv
 import math
 import os
 import sys
@@ -40,7 +45,15 @@ def _run(job):
     if runner is None:
         runner = _RUNNERS[(name, preset)] = StrikeRunner(name, preset=preset)
     scene = strike_scenes(1, family, first_seed=seed)[0]
-    return runner.run(scene)
+    return runner.run(scene), _kind(scene)
+
+
+def _kind(scene) -> tuple[str, str]:
+    """(the ball's state, how many other robots) of a scene, for --breakdown."""
+    rolling = math.hypot(scene.ball[2], scene.ball[3]) > 0.05
+    ball = "wall ball" if scene.family == "wall" else ("rolling" if rolling else "at rest")
+    k = len(scene.others)
+    return ball, "no others" if k == 0 else ("1-2 others" if k <= 2 else "3-5 others")
 
 
 def main() -> None:
@@ -51,6 +64,8 @@ def main() -> None:
     ap.add_argument("--first-seed", type=int, default=0)
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--preset", default="ideal", help="ideal (default) or real, or a TOML path")
+    ap.add_argument("--breakdown", action="store_true", help="ok@30° per kind of scene")
+    ap.add_argument("--failures", help="write the trials that failed at 30° to this CSV")
     args = ap.parse_args()
     names = [n.strip() for n in args.planners.split(",") if n.strip()]
     families = [f.strip() for f in args.families.split(",") if f.strip()]
@@ -65,10 +80,11 @@ def main() -> None:
         f"{args.workers} worker(s)"
     )
     t0 = time.perf_counter()
-    results = []
+    results, kinds = [], []
     with ProcessPoolExecutor(max_workers=args.workers) as pool:
-        for i, r in enumerate(pool.map(_run, jobs, chunksize=8)):
+        for i, (r, kind) in enumerate(pool.map(_run, jobs, chunksize=8)):
             results.append(r)
+            kinds.append(kind)
             if sys.stderr.isatty() and (i % 20 == 0 or i == len(jobs) - 1):
                 done = (i + 1) / len(jobs)
                 eta = (time.perf_counter() - t0) * (1 - done) / done
@@ -105,8 +121,48 @@ def main() -> None:
         f"\n{len(jobs)} trials in {wall:.0f} s ({len(jobs) / wall:.1f} trials/s); "
         f"µs per replan measured under {args.workers} parallel worker(s)"
     )
+    if args.breakdown:
+        _breakdown(names, results, kinds)
+    if args.failures:
+        _write_failures(args.failures, results)
     if any(math.isnan(r.angle_deg) and r.outcome == "hit" for r in results):
         raise SystemExit("a hit without an angle: the trial runner is broken")
+
+
+def _breakdown(names, results, kinds) -> None:
+    """ok@30° with its Wilson interval per kind of scene (void trials left out)."""
+    groups = sorted({k[0] for k in kinds}) + ["no others", "1-2 others", "3-5 others"]
+    print(f"\nok@30° by kind of scene (trials)\n{'planner':12s}", end="")
+    print("".join(f" {g:>22s}" for g in groups))
+    for name in names:
+        row = f"{name:12s}"
+        for g in groups:
+            sel = [
+                r
+                for r, k in zip(results, kinds, strict=True)
+                if r.planner == name and g in k and r.outcome != "void"
+            ]
+            if not sel:
+                row += f" {'-':>22s}"
+                continue
+            p, lo, hi = wilson(sum(r.success(30) for r in sel), len(sel))
+            row += f" {f'{p:4.2f} [{lo:4.2f}, {hi:4.2f}] ({len(sel)})':>22s}"
+        print(row)
+
+
+def _write_failures(path: str, results) -> None:
+    """The trials that failed at 30° as CSV, written atomically."""
+    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+    tmp = f"{path}.tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["planner", "family", "seed", "outcome", "angle_deg", "time_s"])
+        for r in results:
+            if r.outcome != "void" and not r.success(30):
+                outcome = "off_angle" if r.outcome == "hit" else r.outcome
+                w.writerow([r.planner, r.family, r.seed, outcome, f"{r.angle_deg:.1f}", r.time_s])
+    os.replace(tmp, path)
+    print(f"failures written to {path}")
 
 
 if __name__ == "__main__":

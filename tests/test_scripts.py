@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import csv
 import os
 import subprocess
 import sys
 from pathlib import Path
+
+from mirosot_sim.scenarios import StrikeRunner, strike_scenes
 
 SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
 
@@ -76,3 +79,27 @@ def test_benchmarks_run(tmp_path):
     assert "kernels:" in out and "bezier_like" in out and "joint call" in out
     if "compiled by numba" in out:  # the numpy reference is timed beside the kernels
         assert "bezier_like numpy" in out and "(numpy:" in out
+
+
+def test_bench_strike_lists_the_trials_that_failed_and_breaks_them_down(tmp_path):
+    """--failures names exactly the trials that failed at 30° (checked against the runner
+    itself on the same scenes); --breakdown prints a row per planner over the kinds."""
+    failures = tmp_path / "new" / "failed.csv"  # its folder made as needed
+    out = run(
+        str(SCRIPTS / "bench_strike.py"), "--trials", "4", "--families", "open,wall",
+        "--planners", "straight", "--workers", "1", "--breakdown", "--failures", str(failures),
+    )  # fmt: skip
+    breakdown = out.split("by kind of scene")[1].splitlines()
+    assert "wall ball" in breakdown[1] and breakdown[2].startswith("straight ")
+    rows = list(csv.DictReader(failures.open()))
+    runner = StrikeRunner("straight")
+    expected = set()
+    for family in ("open", "wall"):
+        for scene in strike_scenes(4, family):
+            r = runner.run(scene)
+            if r.outcome != "void" and not r.success(30):
+                expected.add((family, scene.seed))
+    assert expected  # the straight baseline fails some of any 8 scenes: not a vacuous check
+    assert {(r["family"], int(r["seed"])) for r in rows} == expected
+    assert all(r["outcome"] in ("off_angle", "timeout", "stalled") for r in rows)
+    assert not list(failures.parent.glob("*.tmp"))  # written atomically
