@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import io
 import math
 import os
 import sys
@@ -32,6 +33,7 @@ from concurrent.futures import ProcessPoolExecutor
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)  # run from a checkout without installing
 
+from mirosot_sim.batch.records import write_text_atomic  # noqa: E402
 from mirosot_sim.scenarios import StrikeRunner, strike_scenes  # noqa: E402
 from mirosot_sim.scenarios.stats import mean_ci, wilson  # noqa: E402
 from planners import accel, list_planners  # noqa: E402
@@ -48,12 +50,17 @@ def _run(job):
     return runner.run(scene), _kind(scene)
 
 
+BALL_KINDS = ("at rest", "rolling", "wall ball")
+CROWD_KINDS = ("no others", "1-2 others", "3-5 others")
+
+
 def _kind(scene) -> tuple[str, str]:
-    """(the ball's state, how many other robots) of a scene, for --breakdown."""
-    rolling = math.hypot(scene.ball[2], scene.ball[3]) > 0.05
-    ball = "wall ball" if scene.family == "wall" else ("rolling" if rolling else "at rest")
+    """(the ball's state, how many other robots) of a scene, for --breakdown: rolling as
+    the suite draws it (any speed above 0; a wall ball is always at rest)."""
+    rolling = scene.ball[2] != 0.0 or scene.ball[3] != 0.0
+    ball = BALL_KINDS[2] if scene.family == "wall" else BALL_KINDS[int(rolling)]
     k = len(scene.others)
-    return ball, "no others" if k == 0 else ("1-2 others" if k <= 2 else "3-5 others")
+    return ball, CROWD_KINDS[0 if k == 0 else (1 if k <= 2 else 2)]
 
 
 def main() -> None:
@@ -131,7 +138,8 @@ def main() -> None:
 
 def _breakdown(names, results, kinds) -> None:
     """ok@30° with its Wilson interval per kind of scene (void trials left out)."""
-    groups = sorted({k[0] for k in kinds}) + ["no others", "1-2 others", "3-5 others"]
+    seen = {k[0] for k in kinds}
+    groups = [g for g in BALL_KINDS if g in seen] + list(CROWD_KINDS)
     print(f"\nok@30° by kind of scene (trials)\n{'planner':12s}", end="")
     print("".join(f" {g:>22s}" for g in groups))
     for name in names:
@@ -151,17 +159,15 @@ def _breakdown(names, results, kinds) -> None:
 
 
 def _write_failures(path: str, results) -> None:
-    """The trials that failed at 30° as CSV, written atomically."""
-    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
-    tmp = f"{path}.tmp"
-    with open(tmp, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["planner", "family", "seed", "outcome", "angle_deg", "time_s"])
-        for r in results:
-            if r.outcome != "void" and not r.success(30):
-                outcome = "off_angle" if r.outcome == "hit" else r.outcome
-                w.writerow([r.planner, r.family, r.seed, outcome, f"{r.angle_deg:.1f}", r.time_s])
-    os.replace(tmp, path)
+    """The trials that failed at 30° as CSV, written atomically (a hit is within 30°: the
+    outcomes here are off_angle, timeout and stalled)."""
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["planner", "family", "seed", "outcome", "angle_deg", "time_s"])
+    for r in results:
+        if r.outcome != "void" and not r.success(30):
+            w.writerow([r.planner, r.family, r.seed, r.outcome, f"{r.angle_deg:.1f}", r.time_s])
+    write_text_atomic(path, buf.getvalue())
     print(f"failures written to {path}")
 
 

@@ -102,4 +102,4 @@ def test_bench_strike_lists_the_trials_that_failed_and_breaks_them_down(tmp_path
     assert expected  # the straight baseline fails some of any 8 scenes: not a vacuous check
     assert {(r["family"], int(r["seed"])) for r in rows} == expected
     assert all(r["outcome"] in ("off_angle", "timeout", "stalled") for r in rows)
-    assert not list(failures.parent.glob("*.tmp"))  # written atomically
+    assert [p.name for p in failures.parent.iterdir()] == ["failed.csv"]  # no temporary left
