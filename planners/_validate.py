@@ -18,12 +18,14 @@ def _all_finite(arr: np.ndarray) -> bool:
 def _row(value, name: str, size: int) -> np.ndarray:
     """``value`` as a (1, size) float64 copy of its own (the caller may change theirs)."""
     try:
-        arr = np.array(value, dtype=np.float64).reshape(1, -1)
+        arr = np.array(value, dtype=np.float64, ndmin=2)
+        if arr.shape != (1, size):
+            arr = arr.reshape(1, -1)
     except (TypeError, ValueError) as exc:
         raise ValueError(f"{name} must be {size} numbers, got {value!r}") from exc
     if arr.shape[1] != size:
         raise ValueError(f"{name} must have {size} values, got {value!r}")
-    if not _all_finite(arr):
+    if not all(map(math.isfinite, arr.tolist()[0])):
         raise ValueError(f"{name} must be finite, got {value!r}")
     return arr
 
@@ -69,6 +71,28 @@ def balls(value, batch: int) -> np.ndarray:
     if not np.isfinite(arr).all():
         raise ValueError(f"ball must be finite, got {arr.tolist()}")
     return arr
+
+
+def one_robot(start, goal, obs, ball, run_in_m, face, keep_out) -> tuple[np.ndarray, ...]:
+    """One robot's request as the arrays a batch of one holds, each its own copy: start
+    (1, 4), goal (1, 3), obstacles (1, k, 2) with the ball (if any) last, run_in (1,) m,
+    face hint, keep-out side and touch count (1,) int (a replan every frame pays for these
+    checks, so they are kept to the few that name a bad value)."""
+    s, g = _row(start, "start (x, y, theta, v)", 4), _row(goal, "goal (x, y, theta)", 3)
+    o = np.array(obstacles(obs), dtype=np.float64, order="C")
+    touch = 0
+    if ball is not None:
+        o = np.concatenate([o, balls(ball, 1)])
+        touch = 1
+    return (
+        s,
+        g,
+        o[None],
+        run_in(run_in_m, 1),
+        faces(face, 1),
+        faces(keep_out, 1, "keep_out"),
+        np.array([touch], dtype=np.intp),
+    )
 
 
 def batch_arrays(starts, goals) -> tuple[np.ndarray, np.ndarray]:

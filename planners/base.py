@@ -165,11 +165,6 @@ def make_request(
     )
 
 
-_NO_BALL, _BALL = np.zeros(1, dtype=np.intp), np.ones(1, dtype=np.intp)
-for _flag in (_NO_BALL, _BALL):
-    _flag.setflags(write=False)
-
-
 class Planner(ABC):
     """plan(start=(x, y, θ, v), goal=(x, y, θg), obstacles=(k, 2), run_in=L, face=hint)."""
 
@@ -212,22 +207,13 @@ class Planner(ABC):
         goal), None for none; run_in m of straight approach on the goal heading; face: the
         face driven last (for hysteresis: pass the previous path's ``face``), 0 for none;
         keep_out: the side (±1) of the goal area to keep out of (0: none)."""
-        s, g = _validate.start_goal(start, goal)
-        obs = _validate.obstacles(obstacles)
-        flag = _NO_BALL
-        if ball is not None:
-            obs = np.concatenate([obs, _validate.balls(ball, 1)])
-            flag = _BALL.copy()
-        req = Request(
-            s,
-            g,
-            obs[None],
-            _validate.run_in(run_in, 1),
-            _validate.faces(face, 1),
-            _validate.faces(keep_out, 1, "keep_out"),
-            flag if flag is not _NO_BALL else _NO_BALL.copy(),
-        )
-        return self._plan_arrays(req)[0]
+        arrays = _validate.one_robot(start, goal, obstacles, ball, run_in, face, keep_out)
+        return self._plan_one(*arrays)
+
+    def _plan_one(self, *arrays: np.ndarray) -> Path:
+        """The path of one robot's validated arrays (``_validate.one_robot``); a planner
+        may plan it without a batch around it."""
+        return self._plan_arrays(Request(*arrays))[0]
 
     def plan_batch(
         self, starts, goals, obstacles=None, *, balls=None, run_in=None, faces=None, keep_out=None

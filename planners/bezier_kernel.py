@@ -31,7 +31,7 @@ from .approach import (
 from .bezier import bernstein_like_derivatives
 from .clearance import FAR, NEAR_SLACK, NEAR_SLACK_BLOCKED
 from .field import keep_out_box
-from .path import PathBatch
+from .path import Path, PathBatch
 from .tuning import MIN_PUSH_WEIGHT, OVERSHOOT, STEP_LIMIT
 
 # the constants above are frozen into the cached machine code: a change to them must
@@ -905,3 +905,39 @@ def plan_compiled(planner, req, lams: np.ndarray) -> PathBatch:
         *out,
     )
     return as_batch(planner, values, out)
+
+
+def plan_one_compiled(planner, arrays: tuple) -> Path:
+    """The kernel for one robot's validated arrays (``_validate.one_robot``: C-ordered
+    float64 and int64 copies), its Path built at once: a robot replanning every frame
+    pays for no batch around it."""
+    inputs = planner.__dict__.get("_one_inputs")
+    if inputs is None:  # the config is frozen: one robot's inputs are the same every call
+        lams = np.array([planner.config.lam_value])
+        lams.setflags(write=False)
+        inputs = planner.__dict__["_one_inputs"] = planner_inputs(planner, lams)
+    fp, ip, M, N, rows, stacks, values = inputs
+    out = batch_buffers(1, M, N)
+    goals, points, trio, per, ints, ctrl = out
+    plan(*arrays, rows, stacks, fp, ip, *out)
+    clear, repaired, face, n, order = ints[:, 0].tolist()
+    dmin, tight, blocked, run_at = per[:, 0].tolist()
+    # positional, in Path's field order: keywords cost a microsecond of a ~20 µs replan
+    return Path(
+        points[0, :n],
+        trio[0, 0, :n],
+        trio[1, 0, :n],
+        trio[2, 0, :n],
+        goals[0],
+        bool(clear),
+        bool(repaired),
+        dmin,
+        tight,
+        blocked,
+        face,
+        run_at,
+        planner.config.clearance,
+        ctrl[0, : order + 1],
+        values[0],
+        planner.name,
+    )

@@ -48,7 +48,7 @@ from .approach import choose_face, free_behind, robot_field, run_in_end, touchab
 from .base import ClearanceConfig, Planner, Request
 from .bezier import bernstein_like_derivatives, check_lambda
 from .field import clamp_point
-from .path import PathBatch, empty_batch
+from .path import Path, PathBatch, empty_batch
 from .polyline import run_in_points
 from .tuning import MIN_PUSH_WEIGHT, OVERSHOOT, STEP_LIMIT
 
@@ -467,12 +467,28 @@ class BezierPlanner(Planner):
     def _plan_arrays(self, req: Request) -> PathBatch:
         return self._plan_lams(req, _lams(((self.config.lam_value, len(req)),)))
 
+    def _plan_one(self, *arrays: np.ndarray) -> Path:
+        if accel.enabled():
+            return _kernel().plan_one_compiled(self, arrays)
+        return self._plan_arrays(Request(*arrays))[0]
+
     def _plan_lams(self, req: Request, lams: np.ndarray) -> PathBatch:
         if accel.enabled():
-            from .bezier_kernel import plan_compiled
-
-            return plan_compiled(self, req, lams)
+            return _kernel().plan_compiled(self, req, lams)
         return _plan_reference(self.config, lams, req, self.name)
+
+
+_KERNEL: list = []
+
+
+def _kernel():
+    """The compiled module, imported on first use (numba's import takes ~0.2 s; an import
+    statement per replan would cost a microsecond of a ~20 µs call)."""
+    if not _KERNEL:
+        from . import bezier_kernel
+
+        _KERNEL.append(bezier_kernel)
+    return _KERNEL[0]
 
 
 @lru_cache(maxsize=64)

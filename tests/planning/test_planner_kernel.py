@@ -13,7 +13,7 @@ import sys
 import numpy as np
 import pytest
 
-from planners import accel, get_planner, plan_together
+from planners import Path, accel, get_planner, plan_together
 from planners.scenes import random_scene
 
 pytestmark = pytest.mark.skipif(
@@ -176,3 +176,32 @@ def test_planners_and_the_simulator_run_on_numpy_alone(block):
             (0, 0, 0, 0.5), (1, 0.2, 0), [[0.5, 0.05]], run_in=0.1
         )
     assert abs(float(out.stdout) - here.min_clearance) < 1e-6
+
+
+@pytest.mark.parametrize(("name", "params"), CONFIGS[:4])
+def test_one_robot_call_is_its_row_of_the_batch(name, params):
+    # plan() skips the batch (its own validation and Path); every field must be the row's
+    p = get_planner(name, **params)
+    rng = np.random.default_rng(7)
+    fields = [f for f in Path.__dataclass_fields__ if f not in ("control_points",)]
+    with accel.forced(True):
+        for s, g, o, run, faces, keep, balls in awkward_scenes(rng):
+            batch = p.plan_batch(s, g, o, balls=balls, run_in=run, faces=faces, keep_out=keep)
+            for b in range(len(s)):
+                one = p.plan(
+                    s[b],
+                    g[b],
+                    o[b],
+                    ball=None if balls is None else balls[b],
+                    run_in=float(run[b]),
+                    face=int(faces[b]),
+                    keep_out=int(keep[b]),
+                )
+                row = batch[b]
+                for f in fields:
+                    a, c = getattr(one, f), getattr(row, f)
+                    if isinstance(a, np.ndarray):
+                        np.testing.assert_array_equal(a, c, err_msg=f)
+                    else:
+                        assert a == c, f
+                np.testing.assert_array_equal(one.control_points, row.control_points)
