@@ -89,7 +89,7 @@ def one_robot(start, goal, obs, ball, run_in_m, face, keep_out) -> tuple[np.ndar
         g,
         o[None],
         run_in(run_in_m, 1),
-        faces(face, 1),
+        faces(face, 1, "face"),
         faces(keep_out, 1, "keep_out"),
         np.array([touch], dtype=np.intp),
     )

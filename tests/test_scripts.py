@@ -90,7 +90,10 @@ def test_bench_strike_lists_the_trials_that_failed_and_breaks_them_down(tmp_path
         "--planners", "straight", "--workers", "1", "--breakdown", "--failures", str(failures),
     )  # fmt: skip
     breakdown = out.split("by kind of scene")[1].splitlines()
-    assert "wall ball" in breakdown[1] and breakdown[2].startswith("straight ")
+    header = breakdown[1]
+    assert any(k in header for k in ("side wall", "end wall", "corner")), header
+    assert "at rest" in header or "rolling" in header
+    assert breakdown[2].startswith("straight ")
     rows = list(csv.DictReader(failures.open()))
     runner = StrikeRunner("straight")
     expected = set()
