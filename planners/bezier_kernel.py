@@ -922,7 +922,7 @@ def plan_one_compiled(planner, arrays: tuple) -> Path:
     plan(*arrays, rows, stacks, fp, ip, *out)
     clear, repaired, face, n, order = ints[:, 0].tolist()
     dmin, tight, blocked, run_at = per[:, 0].tolist()
-    # positional, in Path's field order: keywords cost a microsecond of a ~20 µs replan
+    # positional, in Path's field order (keywords cost about a microsecond a call)
     return Path(
         points[0, :n],
         trio[0, 0, :n],

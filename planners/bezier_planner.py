@@ -38,7 +38,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from functools import lru_cache
+from functools import cache, lru_cache
 
 import numpy as np
 
@@ -478,17 +478,13 @@ class BezierPlanner(Planner):
         return _plan_reference(self.config, lams, req, self.name)
 
 
-_KERNEL: list = []
-
-
+@cache
 def _kernel():
     """The compiled module, imported on first use (numba's import takes ~0.2 s; an import
-    statement per replan would cost a microsecond of a ~20 µs call)."""
-    if not _KERNEL:
-        from . import bezier_kernel
+    statement in every replan would cost a microsecond of it)."""
+    from . import bezier_kernel
 
-        _KERNEL.append(bezier_kernel)
-    return _KERNEL[0]
+    return bezier_kernel
 
 
 @lru_cache(maxsize=64)
