@@ -106,3 +106,36 @@ def test_bench_strike_lists_the_trials_that_failed_and_breaks_them_down(tmp_path
     assert {(r["family"], int(r["seed"])) for r in rows} == expected
     assert all(r["outcome"] in ("off_angle", "timeout", "stalled") for r in rows)
     assert [p.name for p in failures.parent.iterdir()] == ["failed.csv"]  # no temporary left
+
+
+def test_draw_strikes_draws_the_trials_it_is_given_and_rejects_bad_input(tmp_path):
+    """A PNG of the named trials, one line each on stdout; a bad scene, a missing CSV or a
+    bad row exit 2 with one line and write nothing."""
+    out_png = tmp_path / "strikes.png"
+    script = str(SCRIPTS / "draw_strikes.py")
+    out = run(script, "--scenes", "open:0,wall:1", "--planner", "straight", "--out", str(out_png))
+    assert out_png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    lines = out.splitlines()
+    assert lines[0] == f"2 trials drawn to {out_png}"
+    runner = StrikeRunner("straight")
+    for line, (family, seed) in zip(lines[1:], (("open", 0), ("wall", 1)), strict=True):
+        r = runner.run(strike_scenes(1, family, first_seed=seed)[0])
+        assert line.split()[:4] == ["straight", family, str(seed), r.outcome]
+    bad_csv = tmp_path / "bad.csv"
+    bad_csv.write_text("planner,family,seed\nstraight,open,x\n")
+    env = dict(os.environ, MPLBACKEND="Agg", SDL_VIDEODRIVER="dummy")
+    for args, needle in (
+        (["--scenes", "open:x"], "'open:x' is not family:seed"),
+        (["--scenes", "field:3"], "unknown family 'field'"),
+        (["--scenes", "open:3", "--planner", "nope"], "unknown planner 'nope'"),
+        (["--failures", str(tmp_path / "missing.csv")], "missing.csv"),
+        (["--failures", str(bad_csv)], "bad.csv, line 2"),
+    ):
+        target = tmp_path / "never.png"
+        r = subprocess.run(
+            [sys.executable, script, *args, "--out", str(target)],
+            capture_output=True, text=True, env=env, timeout=120,
+        )  # fmt: skip
+        assert r.returncode == 2, r.stderr
+        assert len(r.stderr.strip().splitlines()) == 1 and needle in r.stderr, r.stderr
+        assert not target.exists()

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -28,10 +29,11 @@ from mirosot_sim.physics.contacts import BALL, EpisodeCounter
 from mirosot_sim.scenarios.metrics import Tracker, TrialMetrics
 from mirosot_sim.scenarios.strike import StrikeScene, StrikeSuite
 from mirosot_sim.scenarios.wander import Wanderers
+from mirosot_sim.state import WorldState
 from mirosot_sim.team.perception import DriveModel, Perception
 from mirosot_sim.team.striking import FIELD_MARGIN, strike_config
 from mirosot_sim.vision import Camera
-from planners import StrikeConfig, WheelSpeedController, get_planner, strike_goal
+from planners import Path, StrikeConfig, WheelSpeedController, get_planner, strike_goal
 from planners.controller import ControllerConfig
 
 OUTCOMES = ("hit", "off_angle", "timeout", "stalled", "void")
@@ -137,9 +139,13 @@ class StrikeRunner:
         """Play one scene: the strike's outcome."""
         return self.measure(scene)[0]
 
-    def measure(self, scene: StrikeScene) -> tuple[StrikeResult, TrialMetrics, float]:
+    def measure(
+        self, scene: StrikeScene, observe: Callable[[WorldState, Path | None], None] | None = None
+    ) -> tuple[StrikeResult, TrialMetrics, float]:
         """Play one scene: the outcome, the shared trial metrics and the heading error at
-        the touch (deg, either face, against the aim; nan without a touch)."""
+        the touch (deg, either face, against the aim; nan without a touch). ``observe``,
+        if given, sees every frame's state after the step and the path the striker drove
+        (None once it has touched the ball)."""
         world = self._world(len(scene.others))
         world.reset(seed=scene.seed)  # the robots' spread, where the preset has one
         world.place_ball(*scene.ball)
@@ -159,6 +165,7 @@ class StrikeRunner:
         dt = world.control_dt
         frames = int(round(self.suite.seconds / dt))
         face, plan_s, replans, contacts, distance = 0, 0.0, 0, 0, 0.0
+        path = None
         anchor, anchor_t = np.array([x, y]), 0.0
         touch = None  # (frame, aim direction) of the striker's first touch
         episodes = EpisodeCounter()
@@ -202,6 +209,8 @@ class StrikeRunner:
             world.step(1)
             c = world.contacts
             after = world.state()
+            if observe is not None:
+                observe(after, path if touch is None else None)
             tracker.update(after.robots["blue"][0], after.robots["yellow"], c)
             was = s.robots["blue"][0]  # the true pose (``r`` is what the software sees)
             distance += math.hypot(
