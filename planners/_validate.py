@@ -30,12 +30,6 @@ def _row(value, name: str, size: int) -> np.ndarray:
     return arr
 
 
-def start_goal(start, goal) -> tuple[np.ndarray, np.ndarray]:
-    """start = (x, y, theta, v) in m, rad, m/s; goal = (x, y, theta): as (1, 4) and (1, 3)
-    rows."""
-    return _row(start, "start (x, y, theta, v)", 4), _row(goal, "goal (x, y, theta)", 3)
-
-
 def obstacles(obs, batch: int | None = None) -> np.ndarray:
     """Obstacle centres as float64 ``(k, 2)`` (or ``(B, k, 2)`` when batch is given)."""
     if obs is None:
@@ -79,11 +73,11 @@ def one_robot(start, goal, obs, ball, run_in_m, face, keep_out) -> tuple[np.ndar
     face hint, keep-out side and touch count (1,) int (a replan every frame pays for these
     checks, so they are kept to the few that name a bad value)."""
     s, g = _row(start, "start (x, y, theta, v)", 4), _row(goal, "goal (x, y, theta)", 3)
-    o = np.array(obstacles(obs), dtype=np.float64, order="C")
-    touch = 0
-    if ball is not None:
-        o = np.concatenate([o, balls(ball, 1)])
-        touch = 1
+    o, touch = obstacles(obs), 0
+    if ball is None:
+        o = np.array(o, order="C")  # a copy of the caller's, C-ordered as the kernel reads it
+    else:
+        o, touch = np.concatenate([o, balls(ball, 1)]), 1
     return (
         s,
         g,

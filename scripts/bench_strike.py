@@ -35,10 +35,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)  # run from a checkout without installing
 
 from mirosot_sim.batch.records import write_text_atomic  # noqa: E402
-from mirosot_sim.config import load_league  # noqa: E402
-from mirosot_sim.pitch import Pitch  # noqa: E402
 from mirosot_sim.scenarios import StrikeRunner, strike_scenes  # noqa: E402
 from mirosot_sim.scenarios.stats import mean_ci, wilson  # noqa: E402
+from mirosot_sim.scenarios.strike import WALL_KINDS  # noqa: E402
 from planners import accel, list_planners  # noqa: E402
 
 _RUNNERS: dict[tuple[str, str], StrikeRunner] = {}
@@ -55,26 +54,13 @@ def _run(job):
 
 BALL_KINDS = ("at rest", "rolling", "side wall", "end wall", "corner")
 CROWD_KINDS = ("no others", "1-2 others", "3-5 others")
-# the suite puts a wall ball 2 mm off a side or end wall, or against a corner's face
-# (its centre then ~0.03 m further in from both walls than a ball against one)
-PRESSED = 0.01  # m: a ball's centre this near a wall (less its radius) is against it
-
-
-_LEAGUE = load_league("middle")  # the suite's pitch (StrikeRunner's default league)
-_PITCH, _BALL_R = Pitch.from_config(_LEAGUE.pitch), _LEAGUE.ball.diameter_mm / 2000.0
 
 
 def _kind(scene) -> tuple[str, str]:
     """(the ball's state, how many other robots) of a scene, for --breakdown: rolling as
     the suite draws it (any speed above 0); a wall ball (always at rest) by where it lies."""
     if scene.family == "wall":
-        x, y = abs(scene.ball[0]), abs(scene.ball[1])
-        if y >= _PITCH.half_width - _BALL_R - PRESSED:
-            ball = BALL_KINDS[2]
-        elif x >= _PITCH.half_length - _BALL_R - PRESSED:
-            ball = BALL_KINDS[3]
-        else:
-            ball = BALL_KINDS[4]
+        ball = BALL_KINDS[2 + WALL_KINDS.index(scene.wall)]
     else:
         ball = BALL_KINDS[int(scene.ball[2] != 0.0 or scene.ball[3] != 0.0)]
     k = len(scene.others)

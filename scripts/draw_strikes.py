@@ -174,13 +174,13 @@ def main() -> None:
             print(f"\r{i + 1}/{len(trials)} trials replayed", end="", file=sys.stderr)
     if sys.stderr.isatty():
         print(file=sys.stderr)
-    world = next(iter(runners.values()))._world(0)
-    clearance = next(iter(runners.values())).planner.config.clearance
+    first = next(iter(runners.values()))
+    pitch, size, clearance = first.pitch, first.robot.size, first.planner.config.clearance
     rows = (len(drawn) + COLS - 1) // COLS
     cols = min(COLS, len(drawn))
     fig, axs = plt.subplots(rows, cols, figsize=(4.6 * cols, 4.0 * rows), squeeze=False)
     for ax, trial in zip(axs.ravel(), drawn, strict=False):
-        _panel(ax, trial, world.pitch, world.robot.size, clearance)
+        _panel(ax, trial, pitch, size, clearance)
     for ax in axs.ravel()[len(drawn) :]:
         ax.axis("off")
     fig.tight_layout()

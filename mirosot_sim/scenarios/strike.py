@@ -28,6 +28,7 @@ from mirosot_sim.team.tactics import strike_direction
 from planners import StrikeConfig
 
 FAMILIES = ("open", "wall")
+WALL_KINDS = ("side", "end", "corner")  # where a wall-family ball lies
 
 
 @dataclass(frozen=True)
@@ -47,7 +48,8 @@ class StrikeSuite:
 @dataclass(frozen=True)
 class StrikeScene:
     """One trial: the striker's start [x, y, θ, forward speed], the ball [x, y, vx, vy],
-    the aim point, and the other robots [x, y, θ] with whether each wanders."""
+    the aim point, and the other robots [x, y, θ] with whether each wanders; ``wall``:
+    where a wall-family ball lies ("side", "end" or "corner"; "" in the open family)."""
 
     family: str
     seed: int
@@ -56,6 +58,7 @@ class StrikeScene:
     aim: tuple[float, float]
     others: tuple[tuple[float, float, float], ...]
     wander: tuple[bool, ...]
+    wall: str = ""
 
 
 def _free(rng, pts: list, lo, hi, gap: float, pitch: Pitch, margin: float, tries: int = 200):
@@ -92,8 +95,10 @@ def _scene(
         bdir = rng.uniform(-math.pi, math.pi)
         ball_state = (*ball, bspeed * math.cos(bdir), bspeed * math.sin(bdir))
         aim = (hl, 0.0)
+        wall = ""
     else:
         kind = rng.integers(3)  # side wall, end wall, corner
+        wall = WALL_KINDS[kind]
         if kind == 0:
             x, y = (
                 rng.uniform(-hl + 0.2, hl - 0.2),
@@ -153,6 +158,7 @@ def _scene(
         (float(aim[0]), float(aim[1])),
         tuple(others),
         tuple(wander),
+        wall,
     )
 
 

@@ -26,6 +26,8 @@ from mirosot_sim.config import LeagueConfig, load_league, with_preset
 from mirosot_sim.match.radio import Radio
 from mirosot_sim.physics import World
 from mirosot_sim.physics.contacts import BALL, EpisodeCounter
+from mirosot_sim.physics.drive import RobotSpec
+from mirosot_sim.pitch import Pitch
 from mirosot_sim.scenarios.metrics import Tracker, TrialMetrics
 from mirosot_sim.scenarios.strike import StrikeScene, StrikeSuite
 from mirosot_sim.scenarios.wander import Wanderers
@@ -104,6 +106,16 @@ class StrikeRunner:
         self._delay = delay
         self.suite = suite or StrikeSuite()
         self.strike = strike or strike_config(self.league)
+
+    @property
+    def pitch(self) -> Pitch:
+        """The pitch the trials are played on."""
+        return self._world(0).pitch
+
+    @property
+    def robot(self) -> RobotSpec:
+        """The robots' spec (size, wheels, motors)."""
+        return self._world(0).robot
 
     def _world(self, others: int) -> World:
         if others not in self._worlds:
