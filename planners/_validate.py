@@ -67,17 +67,41 @@ def balls(value, batch: int) -> np.ndarray:
     return arr
 
 
-def one_robot(start, goal, obs, ball, run_in_m, face, keep_out) -> tuple[np.ndarray, ...]:
+def push_rows(push, k: int, has_ball: bool) -> list[int]:
+    """The obstacle rows a robot may push at its goal: distinct indices into its k
+    obstacles, and only with a ball (what it pushes is what contests the ball)."""
+    try:
+        rows = [int(j) for j in push]
+        if any(j != v for j, v in zip(rows, push, strict=True)):
+            raise TypeError
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"push must be obstacle indices (integers), got {push!r}") from exc
+    if rows and not has_ball:
+        raise ValueError("push needs the ball: it names the robots contesting it")
+    for j in rows:
+        if not 0 <= j < k:
+            raise ValueError(f"push index {j} is not an obstacle row (0..{k - 1})")
+    if len(set(rows)) != len(rows):
+        raise ValueError(f"push lists an obstacle twice: {rows}")
+    return rows
+
+
+def one_robot(start, goal, obs, ball, run_in_m, face, keep_out, push=()) -> tuple[np.ndarray, ...]:
     """One robot's request as the arrays a batch of one holds, each its own copy: start
-    (1, 4), goal (1, 3), obstacles (1, k, 2) with the ball (if any) last, run_in (1,) m,
-    face hint, keep-out side and touch count (1,) int (a replan every frame pays for these
-    checks, so they are kept to the few that name a bad value)."""
+    (1, 4), goal (1, 3), obstacles (1, k, 2) with the rows in ``push`` (indices) moved
+    just before the ball (if any), which is last, run_in (1,) m, face hint, keep-out side
+    and touch count (1,) int (a replan every frame pays for these checks, so they are
+    kept to the few that name a bad value)."""
     s, g = _row(start, "start (x, y, theta, v)", 4), _row(goal, "goal (x, y, theta)", 3)
     o, touch = obstacles(obs), 0
+    pushed = push_rows(push, o.shape[0], ball is not None) if push else ()
+    if pushed:
+        rest = [j for j in range(o.shape[0]) if j not in pushed]
+        o = o[rest + pushed]  # a copy: fancy indexing
     if ball is None:
         o = np.array(o, order="C")  # a copy of the caller's, C-ordered as the kernel reads it
     else:
-        o, touch = np.concatenate([o, balls(ball, 1)]), 1
+        o, touch = np.concatenate([o, balls(ball, 1)]), 1 + len(pushed)
     return (
         s,
         g,

@@ -201,13 +201,17 @@ class Planner(ABC):
         run_in: float = 0.0,
         face: int = 0,
         keep_out: int = 0,
+        push=(),
     ) -> Path:
         """One path: start (x, y, θ, v), goal (x, y, θg), obstacles (k, 2) the other
         robots; ball (x, y): the ball the robot plays (an obstacle it may touch at its
         goal), None for none; run_in m of straight approach on the goal heading; face: the
         face driven last (for hysteresis: pass the previous path's ``face``), 0 for none;
-        keep_out: the side (±1) of the goal area to keep out of (0: none)."""
-        arrays = _validate.one_robot(start, goal, obstacles, ball, run_in, face, keep_out)
+        keep_out: the side (±1) of the goal area to keep out of (0: none); push: indices
+        of the obstacles contesting the ball that the robot may push to reach its goal
+        (needs ``ball``; each is touched only within the clearance of the goal, as the
+        ball is: :func:`planners.approach.touchable`)."""
+        arrays = _validate.one_robot(start, goal, obstacles, ball, run_in, face, keep_out, push)
         return self._plan_one(*arrays)
 
     def _plan_one(self, *arrays: np.ndarray) -> Path:

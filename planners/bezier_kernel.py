@@ -62,7 +62,9 @@ _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
     F_CUT,
     F_KEEP_FRONT,
     F_KEEP_HALF,
-) = range(19)
+    F_ESCAPE_WITHIN,
+    F_ESCAPE_GAP,
+) = range(21)
 I_HEADING, I_STRAIGHT_END, I_MAX_OBS, I_ITERS, I_REVERSE, I_RUN_POINTS = range(6)
 
 
@@ -300,6 +302,95 @@ def _room(ox, oy, nx, ny, clearance, xl, yl, cut, pa, pb, pc):
 
 @_jit
 def plan(
+    starts,
+    goals,
+    obs,
+    run_in,
+    hints,
+    keep,
+    touch,
+    lam_rows,
+    stacks,
+    fp,
+    ip,
+    goals_out,
+    points,
+    rows,
+    per,
+    ints,
+    ctrl,
+):
+    """Plan B robots (``bezier_planner.plan_one`` each, then its ``escape``); the
+    arguments of :func:`_plan_rows`."""
+    _plan_rows(
+        starts, goals, obs, run_in, hints, keep, touch, lam_rows, stacks, fp, ip,
+        goals_out, points, rows, per, ints, ctrl,
+    )  # fmt: skip
+    if fp[F_ESCAPE_WITHIN] <= 0.0:
+        return
+    B, k = starts.shape[0], obs.shape[1]
+    blocked = False
+    for b in range(B):
+        blocked = blocked or (ints[0, b] == 0 and per[2, b] < fp[F_ESCAPE_WITHIN])
+    if not blocked:
+        return
+    # a robot that needs it is rare: one robot's buffers only then
+    one = (
+        np.empty((1, 3)),
+        np.empty((1, points.shape[1], 2)),
+        np.empty((3, 1, points.shape[1])),
+        np.empty((4, 1)),
+        np.empty((5, 1), dtype=np.int64),
+        np.empty((1, ctrl.shape[1], 2)),
+    )
+    for b in range(B):
+        if ints[0, b] != 0 or not per[2, b] < fp[F_ESCAPE_WITHIN]:
+            continue
+        ok, wx, wy, wth = _escape_point(
+            starts[b, 0], starts[b, 1], obs[b], k - 1 if touch[b] > 0 else k, fp
+        )
+        if not ok:
+            continue
+        g1 = np.empty((1, 3))
+        g1[0, 0], g1[0, 1], g1[0, 2] = wx, wy, wth
+        _plan_rows(
+            starts[b : b + 1].copy(), g1, obs[b : b + 1].copy(), np.zeros(1),
+            hints[b : b + 1].copy(), keep[b : b + 1].copy(), np.zeros(1, dtype=np.int64),
+            lam_rows[b : b + 1].copy(), stacks, fp, ip, *one,
+        )  # fmt: skip
+        if one[4][0, 0] == 0 and not one[3][2, 0] > max(per[2, b], fp[F_ESCAPE_WITHIN]):
+            continue  # no better: keep the blocked path (the controller stops short)
+        g, pts, trio, p1, i1, c1 = one
+        goals_out[b] = g[0]
+        points[b] = pts[0]
+        for a in range(3):
+            rows[a, b] = trio[a, 0]
+        for a in range(4):
+            per[a, b] = p1[a, 0]
+        for a in range(5):
+            ints[a, b] = i1[a, 0]
+        ctrl[b] = c1[0]
+
+
+@_jit
+def _escape_point(x0, y0, ob, n, fp):
+    """(found, x, y, θ): ``bezier_planner.escape_point`` of a robot at (x0, y0) among the
+    first n obstacle rows of ``ob``."""
+    R = fp[F_CLEARANCE]
+    best, bd = -1, R
+    for j in range(n):
+        d = math.hypot(ob[j, 0] - x0, ob[j, 1] - y0)
+        if d < bd and d > 1e-9:
+            best, bd = j, d
+    if best < 0:
+        return False, 0.0, 0.0, 0.0
+    ux, uy = (x0 - ob[best, 0]) / bd, (y0 - ob[best, 1]) / bd
+    r = R + fp[F_ESCAPE_GAP]
+    return True, ob[best, 0] + r * ux, ob[best, 1] + r * uy, math.atan2(uy, ux)
+
+
+@_jit
+def _plan_rows(
     starts,
     goals,
     obs,
@@ -757,6 +848,8 @@ def kernel_params(cfg) -> tuple[np.ndarray, np.ndarray]:
             cut,
             keep_front,
             keep_half,
+            cfg.escape_within,
+            cfg.escape_gap,
         ]
     )
     ip = np.array(

@@ -66,6 +66,12 @@ class BezierConfig(ClearanceConfig):
     max_repair_iters passes, aiming repair_margin beyond the clearance; for a robot slower
     than free_start_speed (m/s) it may also turn the point ahead (the robot turns on the
     spot to set off that way).
+    A robot within the clearance of an obstacle whose path is blocked within
+    escape_within (m; 0: never) is given the path to a point escape_gap beyond the
+    clearance straight out from the nearest such obstacle instead, when that path is
+    clear or blocked farther on (:func:`escape_point`): replanning from there, it goes
+    round. Without it such a robot stands (measured on the strike suite, 800 scenes:
+    robot-robot contacts a trial 0.015-0.049 instead of 0.033-0.056, success alike).
     """
 
     ahead_base: float = 0.05
@@ -83,6 +89,8 @@ class BezierConfig(ClearanceConfig):
     max_repair_iters: int = 4
     repair_margin: float = 0.004
     free_start_speed: float = 0.3
+    escape_within: float = 0.05
+    escape_gap: float = 0.03
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -377,6 +385,39 @@ def plan_one(
     )
 
 
+def escape_point(x0: float, y0: float, obs: np.ndarray, n: int, cfg: BezierConfig):
+    """(x, y, θ) escape_gap beyond the clearance straight out from the nearest of the
+    first n obstacles that a robot at (x0, y0) stands within the clearance of, heading
+    away from it; None when it stands within the clearance of none."""
+    R = cfg.clearance
+    best, bd = -1, R
+    for j in range(n):
+        d = math.hypot(obs[j, 0] - x0, obs[j, 1] - y0)
+        if bd > d > 1e-9:
+            best, bd = j, d
+    if best < 0:
+        return None
+    ux, uy = (x0 - obs[best, 0]) / bd, (y0 - obs[best, 1]) / bd
+    r = R + cfg.escape_gap
+    return obs[best, 0] + r * ux, obs[best, 1] + r * uy, math.atan2(uy, ux)
+
+
+def plan_escaping(cfg: BezierConfig, lam: float, start, goal, run_in, hint, obs, keep, touch):
+    """:func:`plan_one`, or the escape from the obstacle it touches when its path is
+    blocked near the start (see BezierConfig)."""
+    row = plan_one(cfg, lam, start, goal, run_in, hint, obs, keep, touch)
+    if row["clear"] or not row["blocked_s"] < cfg.escape_within:
+        return row
+    k = obs.shape[0]
+    point = escape_point(float(start[0]), float(start[1]), obs, k - 1 if touch > 0 else k, cfg)
+    if point is None:
+        return row
+    out = plan_one(cfg, lam, start, np.array(point), 0.0, hint, obs, keep, 0)
+    if out["clear"] or out["blocked_s"] > max(row["blocked_s"], cfg.escape_within):
+        return out
+    return row
+
+
 def _plan_reference(cfg: BezierConfig, lams: np.ndarray, req: Request, name: str) -> PathBatch:
     """Every robot of the request through :func:`plan_one`; lams (B,) each robot's λ."""
     B = len(req)
@@ -390,7 +431,7 @@ def _plan_reference(cfg: BezierConfig, lams: np.ndarray, req: Request, name: str
         order=np.zeros(B, dtype=np.intp),
     )
     for b in range(B):
-        row = plan_one(
+        row = plan_escaping(
             cfg,
             float(lams[b]),
             req.starts[b],

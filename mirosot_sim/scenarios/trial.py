@@ -2,8 +2,10 @@
 
 Every frame the striker follows the documented call sequence (``planners.strike``):
 ``strike_goal`` → ``planner.plan`` (the other robots as obstacles, the ball it plays, the
-run-in, the last face) → ``controller.command`` with the strike speed → the world's wheels. The
-other robots stand or wander under random wheel commands. A trial ends at the striker's
+run-in, the last face, the robots contesting the ball that it may push, by the team's
+rule: ``mirosot_sim.team.striking.contesting``; the others are all opponents) →
+``controller.command`` with the strike speed → the world's wheels. The other robots
+stand or wander under random wheel commands. A trial ends at the striker's
 first touch of the ball (judged when the ball leaves its face), when another robot
 touches the ball first (void), when the striker stalls, or at the time limit.
 
@@ -33,7 +35,7 @@ from mirosot_sim.scenarios.strike import StrikeScene, StrikeSuite
 from mirosot_sim.scenarios.wander import Wanderers
 from mirosot_sim.state import WorldState
 from mirosot_sim.team.perception import DriveModel, Perception
-from mirosot_sim.team.striking import FIELD_MARGIN, strike_config
+from mirosot_sim.team.striking import FIELD_MARGIN, contesting, strike_config
 from mirosot_sim.vision import Camera
 from planners import Path, StrikeConfig, WheelSpeedController, get_planner, strike_goal
 from planners.controller import ControllerConfig
@@ -182,6 +184,7 @@ class StrikeRunner:
         touch = None  # (frame, aim direction) of the striker's first touch
         episodes = EpisodeCounter()
         outcome, angle, t_touch = "timeout", math.nan, math.nan
+        pitch = world.pitch
         cam, est, radio = self._senses(world, scene.seed)
         for frame in range(frames):
             s = world.state()
@@ -196,13 +199,15 @@ class StrikeRunner:
                 t0 = time.perf_counter()
                 with tracker.plan_timer():
                     goal, run_in, speed = strike_goal(start, ball, scene.aim, self.strike)
+                    robots = seen[1:, :2]
                     path = self.planner.plan(
                         start,
                         goal,
-                        seen[1:, :2],
+                        robots,
                         ball=ball[:2],
                         run_in=run_in,
                         face=face,
+                        push=contesting(ball[0], ball[1], seen[1:].tolist(), 1, pitch),
                     )
                     left, right = self.controller.command(
                         path, start[:3], start[3], speed, dt, r[5]

@@ -14,7 +14,7 @@ from mirosot_sim.pitch import Pitch
 from mirosot_sim.state import GameState
 from mirosot_sim.team.restarts import hold
 from mirosot_sim.team.roles import Role, RoleKeeper, time_to_ball
-from mirosot_sim.team.striking import FIELD_MARGIN
+from mirosot_sim.team.striking import CONTEST, FIELD_MARGIN, contesting
 from mirosot_sim.team.tactics import Tactics
 from planners import (
     StrikeConfig,
@@ -213,8 +213,7 @@ class Team:
                 goals[i] = (gx, gy, math.remainder(th + math.pi, 2.0 * math.pi))
         self._state[3] = flipped
 
-    # an opponent this close (m, centres) to the ball contests it
-    CONTEST = 0.10
+    CONTEST = CONTEST  # m, centres: an opponent this close to the ball contests it
 
     def _contest(self, obstacles, others: list, ball, striking: list, side: int) -> np.ndarray:
         """(n,) how many of each robot's last obstacles it may touch at its goal: the
@@ -227,20 +226,9 @@ class Team:
         touch = np.ones(self.n, dtype=np.intp)
         if not striking or not others:
             return touch
-        p = self._pitch
-        bx, by, r = ball[0], ball[1], self.CONTEST
-        line, half = p.half_length - p.goal_area_depth, p.goal_area_half_width
-        near = []
-        for j, row in enumerate(others):
-            x, y = row[0], row[1]
-            # the box first: most opponents are far from the ball
-            if abs(x - bx) >= r or abs(y - by) >= r or not _within(x - bx, y - by, r):
-                continue
-            if not (-side * x >= line and abs(y) <= half):
-                near.append(j)
+        near = tuple(contesting(ball[0], ball[1], others, -side, self._pitch, self.CONTEST))
         if not near:
             return touch
-        near = tuple(near)
         order = self._contest_order(obstacles.shape[1], len(others), near)
         for i in striking:
             obstacles[i] = obstacles[i, order]
@@ -554,15 +542,6 @@ def _compiled_frame(team: Team) -> tuple | None:
             fp, ip, cfp, top, 1 / 60, *batch_buffers(n, M, N), np.empty((n, 2)),
         )  # fmt: skip
     return fk, planner, inputs, cfp, top
-
-
-def _within(dx: float, dy: float, r: float) -> bool:
-    """hypot(dx, dy) < r as numpy's hypot decides it: math.hypot may differ from it by an
-    ulp, so at the threshold numpy has the last word (the matches play as they did)."""
-    d = math.hypot(dx, dy)
-    if abs(d - r) > 1e-12:
-        return d < r
-    return bool(np.hypot(dx, dy) < r)
 
 
 def plan_teams(teams: Sequence[Team], plans: Sequence[TeamPlan]) -> None:

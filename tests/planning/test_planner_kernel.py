@@ -71,6 +71,15 @@ def awkward_scenes(rng):
         yield s, g, o[:, :cut], run, np.zeros(10, dtype=int), np.sign(s[:, 0]).astype(int), None
     # the ball on every goal, one more robot beside it
     yield s, g, o, run, np.zeros(10, dtype=int), np.zeros(10, dtype=int), g[:, :2] + 0.03
+    # nose to nose with an obstacle, the goal beyond it: the escape (boxed in for some)
+    s, g, o = random_scene(rng, 10, 3)
+    s[:, 3] = 0.0
+    u = np.c_[np.cos(s[:, 2]), np.sin(s[:, 2])]
+    o[:, 0] = s[:, :2] + rng.uniform(0.09, 0.14, (10, 1)) * u
+    o[::3, 1] = s[::3, :2] - 0.12 * u[::3]
+    g[:, :2] = s[:, :2] + 0.6 * u
+    for balls in (None, g[:, :2] + 0.059 * np.c_[np.cos(g[:, 2]), np.sin(g[:, 2])]):
+        yield s, g, o, run, np.zeros(10, dtype=int), np.zeros(10, dtype=int), balls
 
 
 def assert_same(ref, fast, note):
@@ -117,10 +126,11 @@ def test_compiled_planner_matches_the_numpy_reference(name, params):
 
 def test_the_sweep_exercises_the_repair_the_run_in_and_both_faces():
     p = get_planner("bezier_like", **AREA)
-    repaired = inserted = direct = backwards = moved = 0
+    repaired = inserted = direct = backwards = moved = escaped = 0
     for s, g, o, run, faces, keep, balls in awkward_scenes(np.random.default_rng(0)):
         with accel.forced(True):
             b = p.plan_batch(s, g, o, balls=balls, run_in=run, faces=faces, keep_out=keep)
+        escaped += int((np.hypot(*(b.goal[:, :2] - g[:, :2]).T) > 0.3).sum())
         repaired += int(b.repaired.sum())
         inserted += int((b.order > 3).sum())  # obstacle points in the polygon
         direct += int((b.run_in_s == 0.0).sum())
@@ -128,6 +138,7 @@ def test_the_sweep_exercises_the_repair_the_run_in_and_both_faces():
         moved += int((np.abs(b.goal[:, 0] - np.clip(g[:, 0], -1.055, 1.055)) > 1e-9).sum())
     assert repaired > 20 and inserted > 20 and direct >= 1 and backwards > 20
     assert moved >= 5  # goals taken out of a keep-out box
+    assert escaped >= 5  # robots sent out from an obstacle they touch
 
 
 def test_compiled_joint_planning_with_per_robot_lambda_matches_the_reference():
