@@ -71,8 +71,9 @@ def push_rows(push, k: int, has_ball: bool) -> list[int]:
     """The obstacle rows a robot may push at its goal: distinct indices into its k
     obstacles, and only with a ball (what it pushes is what contests the ball)."""
     try:
-        rows = [int(j) for j in push]
-        if any(j != v for j, v in zip(rows, push, strict=True)):
+        items = list(push)
+        rows = [int(j) for j in items]
+        if any(isinstance(v, bool | np.bool_) or j != v for j, v in zip(rows, items, strict=True)):
             raise TypeError
     except (TypeError, ValueError) as exc:
         raise ValueError(f"push must be obstacle indices (integers), got {push!r}") from exc
@@ -94,7 +95,10 @@ def one_robot(start, goal, obs, ball, run_in_m, face, keep_out, push=()) -> tupl
     kept to the few that name a bad value)."""
     s, g = _row(start, "start (x, y, theta, v)", 4), _row(goal, "goal (x, y, theta)", 3)
     o, touch = obstacles(obs), 0
-    pushed = push_rows(push, o.shape[0], ball is not None) if push else ()
+    # the default (an empty tuple) costs no call: plan() runs every frame
+    pushed = (
+        push_rows(push, o.shape[0], ball is not None) if type(push) is not tuple or push else []
+    )
     if pushed:
         rest = [j for j in range(o.shape[0]) if j not in pushed]
         o = o[rest + pushed]  # a copy: fancy indexing

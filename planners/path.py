@@ -15,7 +15,9 @@ class Path:
     """A planned path sampled from start to goal (SI units unless the caller used others).
 
     points (m, 2), s (m,) arc length from the start, curvature (m,) signed 1/m (CCW > 0),
-    heading (m,) direction of travel along the path (rad); goal (3,) the requested pose.
+    heading (m,) direction of travel along the path (rad); goal (3,) the pose the path
+    ends at: the requested one, kept on the field and out of a keep-out box (a Bézier
+    planner's escape ends it at the escape point instead: ``BezierConfig``).
     face: +1 the robot drives along its heading θ, -1 on its back face (along θ + π).
     clear: no sample breaks the clearance rules (:mod:`planners.clearance`); tight_s:
     arc length of the first sample that does (inf when clear); blocked_s: the first where

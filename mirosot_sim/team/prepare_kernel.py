@@ -17,7 +17,7 @@ import math
 import numba
 import numpy as np
 
-from mirosot_sim.team import aim_kernel, keeper, restarts, roles, striking, tactics
+from mirosot_sim.team import aim_kernel, keeper, restarts, roles, tactics
 from mirosot_sim.team.aim_kernel import clamp_xy, strike_aim
 from planners import accel, strike, strike_kernel
 from planners.strike_kernel import strike_goal
@@ -25,8 +25,7 @@ from planners.strike_kernel import strike_goal
 # the kernels and reference functions called here and the role codes are frozen into this
 # module's cached machine code
 DEPENDS = tuple(
-    m.__file__
-    for m in (aim_kernel, strike_kernel, strike, roles, tactics, restarts, keeper, striking)
+    m.__file__ for m in (aim_kernel, strike_kernel, strike, roles, tactics, restarts, keeper)
 )
 accel.guard_cache(__file__, *DEPENDS)
 
@@ -81,12 +80,10 @@ S_ROLE, S_STALLED, S_BACKING, S_FLIPPED = range(4)
     T_CONTEST,
     T_BESIDE,
     T_STEP_OUT,
-    T_STILL_CONTEST,
-    T_STILL,
     T_AIM_AT,
     T_STRIKE_AT,
     T_LEN,
-) = range(42)
+) = range(40)
 
 HALF_PI = math.pi / 2
 TWO_PI = 2.0 * math.pi
@@ -121,7 +118,6 @@ def team_params(team) -> np.ndarray:
     head[T_BACK_DISTANCE] = team.BACK_DISTANCE
     head[T_AXIS_COS], head[T_AXIS_NEAR] = team.AXIS_COS, team.AXIS_NEAR
     head[T_CONTEST] = team.CONTEST
-    head[T_STILL_CONTEST], head[T_STILL] = striking.STILL_CONTEST, striking.STILL
     head[T_BESIDE], head[T_STEP_OUT] = keeper.BESIDE, keeper.STEP_OUT
     head[T_AIM_AT], head[T_STRIKE_AT] = T_LEN, T_LEN + len(ap)
     out = np.concatenate([head, ap, cp])
@@ -403,17 +399,10 @@ def prepare(own, others, ball, side, tp, game, state, back_to, striker, idx, pos
             any_strike = True
     if any_strike:
         r, line = tp[T_CONTEST], hl - tp[T_GA_DEPTH]
-        rs, still = tp[T_STILL_CONTEST], tp[T_STILL]
-        reach = max(r, rs)
-        for j in range(m):  # striking.contesting
+        for j in range(m):
             x, y = others[j, 0], others[j, 1]
-            dx, dy = x - bx, y - by
-            if abs(dx) >= reach or abs(dy) >= reach:
+            if abs(x - bx) >= r or abs(y - by) >= r or not math.hypot(x - bx, y - by) < r:
                 continue
-            if not math.hypot(dx, dy) < r:
-                slow = others[j, 3] * others[j, 3] + others[j, 4] * others[j, 4] < still * still
-                if not (math.hypot(dx, dy) < rs and slow):
-                    continue
             if not (-side * x >= line and abs(y) <= ga_hw):
                 near[j] = True
                 n_near += 1

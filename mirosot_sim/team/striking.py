@@ -39,42 +39,28 @@ def strike_config(league: LeagueConfig, **overrides: float) -> StrikeConfig:
 
 # An opponent centred this close to the ball (m) contests it, and a striker may push it
 # to play the ball (``Planner.plan``'s ``push``: touched only within the planner's
-# clearance of the contact pose and not past it, as the ball is). Matches (bezier_like
-# against straight, 20 halves): at 0.10 m goal difference -0.10 [-0.75, +0.55] a game;
-# at 0.16 m -0.85 [-1.55, -0.15], at 0.21 m -0.60 [-1.24, +0.04], at 0 -0.90.
+# clearance of the contact pose and not past it, as the ball is). Matches, bezier_like
+# against straight, 20 halves each (seeds 0-9, both colours): goal difference -0.10
+# [-0.75, +0.55] a game at 0.10 m; -0.85 [-1.55, -0.15] at 0.16 m, -0.60 [-1.24, +0.04]
+# at 0.21 m, -0.90 [-1.45, -0.35] at 0; at 0.10 m plus any opponent standing still
+# (under 0.1 m/s) within 0.21 m, -0.70 [-1.43, +0.03], though on the strike suite that
+# rule raised bezier_like's ok@30° from 351 to 358 and 340 to 344 trials of ~393 (seeds
+# 0-199, 200-399): a lone striker's gain, a team's loss.
 CONTEST = 0.10
-# One standing still (below STILL m/s) within this of the ball contests it too: it will
-# not move off by itself, and waiting for it stalls a striker for good. 0.21 m: the
-# clearance, 0.151 m, plus the contact pose's 0.059 m behind the ball (every robot that
-# can stand within the clearance of the contact pose).
-STILL_CONTEST = 0.21
-STILL = 0.1
 
 
 def contesting(
-    bx: float,
-    by: float,
-    others: list,
-    attack: int,
-    pitch: Pitch,
-    radius: float = CONTEST,
-    still_radius: float = STILL_CONTEST,
+    bx: float, by: float, others: list, attack: int, pitch: Pitch, radius: float = CONTEST
 ) -> list[int]:
-    """Indices of the robots ``others`` (rows x, y, θ, vx, vy, ...: plain floats)
-    contesting the ball at (bx, by) m: centred within ``radius`` of it, or within
-    ``still_radius`` and slower than STILL, and not in the goal area of the goal attacked
-    (``attack`` ±1: its keeper, whom charging there is a foul)."""
+    """Indices of the robots ``others`` (rows x, y, ...: plain floats) contesting the ball
+    at (bx, by) m: centred within ``radius`` of it, and not in the goal area of the goal
+    attacked (``attack`` ±1: its keeper, whom charging there is a foul)."""
     line, half = pitch.half_length - pitch.goal_area_depth, pitch.goal_area_half_width
-    reach = max(radius, still_radius)
     near = []
     for j, row in enumerate(others):
         x, y = row[0], row[1]
         # the box first: most robots are far from the ball
-        dx, dy = x - bx, y - by
-        if abs(dx) >= reach or abs(dy) >= reach:
-            continue
-        slow = row[3] * row[3] + row[4] * row[4] < STILL * STILL
-        if not (within(dx, dy, radius) or (slow and within(dx, dy, still_radius))):
+        if abs(x - bx) >= radius or abs(y - by) >= radius or not within(x - bx, y - by, radius):
             continue
         if not (attack * x >= line and abs(y) <= half):
             near.append(j)

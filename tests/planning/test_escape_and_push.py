@@ -1,7 +1,8 @@
 """A robot boxed in by an obstacle gets out, and a striker may push a robot off its spot.
 
-The escape (``BezierConfig.escape_within``): a robot standing within the clearance of an
-obstacle, its path blocked right ahead, is sent straight out from that obstacle first.
+The escape (``BezierConfig.escape_within``, off by default): a robot standing within the
+clearance of an obstacle, its path blocked right ahead, is sent straight out from that
+obstacle first.
 The push (``Planner.plan(push=...)``): robots contesting the ball may be touched where
 the path is within the clearance of the goal, as the ball is.
 """
@@ -15,9 +16,9 @@ import pytest
 
 from mirosot_sim.config import load_league
 from mirosot_sim.physics import World
-from mirosot_sim.scenarios import StrikeRunner, strike_scenes
+from mirosot_sim.scenarios import StrikeRunner, StrikeScene, trial
 from mirosot_sim.team.striking import FIELD_MARGIN, contesting
-from planners import WheelSpeedController, accel, get_planner, strike_goal
+from planners import WheelSpeedController, accel, get_planner
 
 LEAGUE = load_league("middle")
 BEZIER = ["bezier_like", "bezier"]
@@ -28,7 +29,7 @@ def test_a_robot_facing_an_obstacle_it_touches_is_sent_straight_out_from_it(name
     start, goal, ahead = (0.0, 0.0, 0.0, 0.0), (0.6, 0.0, 0.0), (0.12, 0.0)
     stuck = get_planner(name, escape_within=0.0).plan(start, goal, [ahead])
     assert not stuck.clear and stuck.blocked_s < 0.05  # what the escape is for
-    p = get_planner(name)
+    p = get_planner(name, escape_within=0.05)
     R = p.config.clearance
     for compiled in (True, False) if accel.available() else (False,):
         with accel.forced(compiled):
@@ -84,7 +85,7 @@ def test_in_the_physics_a_robot_nose_to_nose_with_another_goes_round_it(name):
     beyond it: it backs off, goes round and arrives, never touching the other robot
     (7.5 cm squares: 7.5 cm apart at the least)."""
     goal, other = (0.6, 0.0, 0.0), [(0.12, 0.0)]
-    closest, end = _drive(get_planner(name, **LEAGUE_FIELD), goal, other)
+    closest, end = _drive(get_planner(name, escape_within=0.05, **LEAGUE_FIELD), goal, other)
     assert math.hypot(end[0] - goal[0], end[1] - goal[1]) < 0.05, end
     assert closest > 0.075, closest
 
@@ -114,6 +115,7 @@ def test_push_lets_the_path_reach_a_contact_pose_beside_a_robot():
         ([0, 0], "push lists an obstacle twice"),
         ([0.5], "push must be obstacle indices"),
         ("a", "push must be obstacle indices"),
+        ([True], "push must be obstacle indices"),
     ],
 )
 def test_a_bad_push_names_the_value(push, message):
@@ -124,30 +126,27 @@ def test_a_bad_push_names_the_value(push, message):
         p.plan((0, 0, 0, 0), (0.5, 0, 0), [(0.3, 0.1)], push=[0])
 
 
-def test_contesting_is_the_robots_at_the_ball_and_still_ones_by_it_but_a_keeper():
+def test_contesting_is_the_robots_at_the_ball_but_a_keeper_in_its_goal_area():
     pitch = World(LEAGUE, blue=1, yellow=0).pitch
-    robots = [  # x, y, θ, vx, vy (m, rad, m/s)
-        (0.0, 0.09, 0.0, 0.5, 0.0),  # at the ball, moving
-        (0.0, -0.20, 0.0, 0.05, 0.0),  # by it, all but still
-        (0.20, 0.0, 0.0, 0.0, 0.3),  # by it, moving: it may move off
-        (0.0, 0.22, 0.0, 0.0, 0.0),  # still, beyond the reach
-    ]
-    assert contesting(0.0, 0.0, robots, 1, pitch) == [0, 1]
+    robots = [(0.0, 0.09), (0.0, -0.11), (0.07, 0.07)]
+    assert contesting(0.0, 0.0, robots, 1, pitch) == [0, 2]
     # a ball in front of the +x goal: a robot in that goal area is its keeper
-    keeper = [(1.05, 0.0, 0.0, 0.0, 0.0)]
+    keeper = [(1.02, 0.0)]
     assert contesting(0.95, 0.0, keeper, 1, pitch) == []
     assert contesting(0.95, 0.0, keeper, -1, pitch) == [0]
 
 
-@pytest.mark.parametrize(("family", "seed"), [("open", 246), ("wall", 227)])
-def test_a_striker_pushes_past_a_robot_standing_where_it_must_stand(family, seed):
-    """Strike scenes in which a still robot stands within the planners' clearance of the
-    contact pose: with the push rule they are struck square (the striker stalled
-    beside that robot in both before it)."""
-    scene = strike_scenes(1, family, first_seed=seed)[0]
-    runner = StrikeRunner("bezier_like", league=LEAGUE)
-    goal, _, _ = strike_goal(scene.robot, scene.ball, scene.aim, runner.strike)
-    d = [math.hypot(x - goal[0], y - goal[1]) for x, y, _ in scene.others]
-    assert min(d) < runner.planner.config.clearance  # the premise
-    result = runner.run(scene)
-    assert result.outcome == "hit" and abs(result.angle_deg) <= 15.0, result
+@pytest.mark.parametrize("other", [(0.30, 0.09), (0.28, -0.09), (0.27, 0.08)])
+def test_a_striker_pushes_past_an_opponent_at_the_ball(other, monkeypatch):
+    """A still opponent 9 cm from the ball, beside the contact pose (within the
+    planners' clearance of it): the strike trial's striker, by the team's rule, may push
+    it and strikes square; told to keep clear of it, it stalls beside it."""
+    scene = StrikeScene(
+        "open", 0, (-0.5, 0.0, 0.0, 0.0), (0.3, 0.0, 0.0, 0.0), (1.1, 0.0),
+        ((*other, 0.0),), (False,),
+    )  # fmt: skip
+    result = StrikeRunner("bezier_like", league=LEAGUE).run(scene)
+    assert result.outcome == "hit" and abs(result.angle_deg) <= 5.0, result
+    monkeypatch.setattr(trial, "contesting", lambda *a, **k: [])
+    kept = StrikeRunner("bezier_like", league=LEAGUE).run(scene)
+    assert kept.outcome == "stalled", kept

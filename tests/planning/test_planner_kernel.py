@@ -23,7 +23,7 @@ pytestmark = pytest.mark.skipif(
 FIELD = dict(field_half_length=1.1, field_half_width=0.9, field_corner=0.07)
 AREA = {**FIELD, "field_goal_area_depth": 0.15, "field_goal_area_half_width": 0.25}
 CONFIGS = [
-    ("bezier_like", AREA),
+    ("bezier_like", {**AREA, "escape_within": 0.05}),
     ("bezier", {**AREA, "keep_out_margin": 0.0}),
     ("bezier", {}),
     ("bezier_like", {}),
@@ -125,7 +125,7 @@ def test_compiled_planner_matches_the_numpy_reference(name, params):
 
 
 def test_the_sweep_exercises_the_repair_the_run_in_and_both_faces():
-    p = get_planner("bezier_like", **AREA)
+    p = get_planner("bezier_like", **CONFIGS[0][1])
     repaired = inserted = direct = backwards = moved = escaped = 0
     for s, g, o, run, faces, keep, balls in awkward_scenes(np.random.default_rng(0)):
         with accel.forced(True):
