@@ -120,8 +120,8 @@ def test_on_the_strike_suite_the_bezier_planner_hits_where_it_aims(strikes):
     valid = [r for r in strikes["bezier_like"] if r.outcome != "void"]
     p30 = wilson(sum(r.success(30) for r in valid), len(valid))[0]
     p15 = wilson(sum(r.success(15) for r in valid), len(valid))[0]
-    # measured on these 120 scenes: 0.87 within 30°, 0.77 within 15°, 0.017 contacts per
-    # trial (200 a family in scripts/bench_strike.py: 0.89 / 0.88 and 0.82 / 0.77); the
+    # measured on these 120 scenes (118 valid): 0.88 within 30°, 0.77 within 15°, 0.008
+    # contacts per trial (200 a family in scripts/bench_strike.py: 0.90 and 0.81); the
     # bounds leave about two standard errors of the sample
     assert p30 >= 0.80, p30
     assert p15 >= 0.70, p15
