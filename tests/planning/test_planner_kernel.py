@@ -130,12 +130,13 @@ def test_the_sweep_exercises_the_repair_the_run_in_and_both_faces():
     for s, g, o, run, faces, keep, balls in awkward_scenes(np.random.default_rng(0)):
         with accel.forced(True):
             b = p.plan_batch(s, g, o, balls=balls, run_in=run, faces=faces, keep_out=keep)
-        escaped += int((np.hypot(*(b.goal[:, :2] - g[:, :2]).T) > 0.3).sum())
+        out = np.hypot(*(b.goal[:, :2] - g[:, :2]).T) > 0.3  # sent to an escape point
+        escaped += int(out.sum())
         repaired += int(b.repaired.sum())
         inserted += int((b.order > 3).sum())  # obstacle points in the polygon
         direct += int((b.run_in_s == 0.0).sum())
         backwards += int((b.face < 0).sum())
-        moved += int((np.abs(b.goal[:, 0] - np.clip(g[:, 0], -1.055, 1.055)) > 1e-9).sum())
+        moved += int(((np.abs(b.goal[:, 0] - np.clip(g[:, 0], -1.055, 1.055)) > 1e-9) & ~out).sum())
     assert repaired > 20 and inserted > 20 and direct >= 1 and backwards > 20
     assert moved >= 5  # goals taken out of a keep-out box
     assert escaped >= 5  # robots sent out from an obstacle they touch
