@@ -87,6 +87,21 @@ def push_rows(push, k: int, has_ball: bool) -> list[int]:
     return rows
 
 
+def push_mask(push, batch: int, k: int, has_ball: bool) -> np.ndarray:
+    """(B, k) booleans from (B, k) or (k,): which obstacles each robot may push at its
+    goal, and only with a ball."""
+    arr = np.asarray(push)
+    if arr.dtype != np.bool_:
+        raise ValueError(f"push must be booleans of shape (B, k) or (k,), got dtype {arr.dtype}")
+    if arr.shape == (k,):
+        arr = np.broadcast_to(arr, (batch, k))
+    if arr.shape != (batch, k):
+        raise ValueError(f"push must have shape (B={batch}, k={k}) or ({k},), got {arr.shape}")
+    if arr.any() and not has_ball:
+        raise ValueError("push needs the balls: it names the robots contesting them")
+    return arr
+
+
 def one_robot(start, goal, obs, ball, run_in_m, face, keep_out, push=()) -> tuple[np.ndarray, ...]:
     """One robot's request as the arrays a batch of one holds, each its own copy: start
     (1, 4), goal (1, 3), obstacles (1, k, 2) with the rows in ``push`` (indices) moved
@@ -100,6 +115,7 @@ def one_robot(start, goal, obs, ball, run_in_m, face, keep_out, push=()) -> tupl
         push_rows(push, o.shape[0], ball is not None) if type(push) is not tuple or push else []
     )
     if pushed:
+        pushed.sort()  # in obstacle order, as a batch's mask gives them
         rest = [j for j in range(o.shape[0]) if j not in pushed]
         o = o[rest + pushed]  # a copy: fancy indexing
     if ball is None:

@@ -143,17 +143,30 @@ class Request:
 
 
 def make_request(
-    starts, goals, obstacles=None, run_in=None, faces=None, keep_out=None, balls=None
+    starts,
+    goals,
+    obstacles=None,
+    run_in=None,
+    faces=None,
+    keep_out=None,
+    balls=None,
+    push=None,
 ) -> Request:
     """Validate and normalise a batch (errors name the bad value); ``balls`` (B, 2) or
-    (2,): the ball each robot plays, added after its obstacles."""
+    (2,): the ball each robot plays, added after its obstacles; ``push`` (B, k) or (k,)
+    booleans: the obstacles each robot may push at its goal (moved just before the ball)."""
     s, g = _validate.batch_arrays(starts, goals)
     B = s.shape[0]
     obs = _validate.obstacles(obstacles, batch=B)
     flag = np.zeros(B, dtype=np.intp)
+    if push is not None:
+        mask = _validate.push_mask(push, B, obs.shape[1], balls is not None)
+        order = np.argsort(mask, axis=1, kind="stable")  # the pushed last, in their order
+        obs = np.take_along_axis(obs, order[:, :, None], axis=1)
+        flag += mask.sum(axis=1)
     if balls is not None:
         obs = np.concatenate([obs, _validate.balls(balls, B)[:, None, :]], axis=1)
-        flag[:] = 1
+        flag += 1
     return Request(
         s,
         g,
@@ -220,11 +233,21 @@ class Planner(ABC):
         return self._plan_arrays(Request(*arrays))[0]
 
     def plan_batch(
-        self, starts, goals, obstacles=None, *, balls=None, run_in=None, faces=None, keep_out=None
+        self,
+        starts,
+        goals,
+        obstacles=None,
+        *,
+        balls=None,
+        run_in=None,
+        faces=None,
+        keep_out=None,
+        push=None,
     ) -> PathBatch:
         """B paths at once: starts (B, 4), goals (B, 3), obstacles (B, k, 2) or (k, 2),
         balls (B, 2) or (2,) the ball each plays (None: none), run_in (B,) or a scalar,
-        faces (B,) hints, keep_out (B,) sides; a PathBatch."""
+        faces (B,) hints, keep_out (B,) sides, push (B, k) or (k,) booleans: the
+        obstacles each may push at its goal (needs balls; see :meth:`plan`); a PathBatch."""
         return self._plan_arrays(
-            make_request(starts, goals, obstacles, run_in, faces, keep_out, balls)
+            make_request(starts, goals, obstacles, run_in, faces, keep_out, balls, push)
         )

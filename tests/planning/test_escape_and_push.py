@@ -19,6 +19,7 @@ from mirosot_sim.physics import World
 from mirosot_sim.scenarios import StrikeRunner, StrikeScene, trial
 from mirosot_sim.team.striking import FIELD_MARGIN, contesting
 from planners import WheelSpeedController, accel, get_planner
+from planners.scenes import random_scene
 
 LEAGUE = load_league("middle")
 BEZIER = ["bezier_like", "bezier"]
@@ -106,6 +107,31 @@ def test_push_lets_the_path_reach_a_contact_pose_beside_a_robot():
     # only at the goal: the same robot on the way stays an obstacle
     on_way = p.plan(start, goal, [(0.1, 0.0)], ball=ball, run_in=0.2, push=[0])
     assert on_way.min_clearance >= p.config.clearance - p.config.margin
+
+
+@pytest.mark.parametrize("name", BEZIER)
+def test_a_batch_pushes_what_one_robot_would(name):
+    rng = np.random.default_rng(5)
+    p = get_planner(name)
+    s, g, o = random_scene(rng, 8, 6)
+    balls = g[:, :2] + 0.059 * np.c_[np.cos(g[:, 2]), np.sin(g[:, 2])]
+    o[:, :2] = balls[:, None, :] + rng.normal(0.0, 0.06, (8, 2, 2))  # two by each ball
+    mask = rng.random((8, 6)) < 0.4
+    batch = p.plan_batch(s, g, o, balls=balls, run_in=0.2, push=mask)
+    differs = 0
+    for b in range(8):
+        one = p.plan(s[b], g[b], o[b], ball=balls[b], run_in=0.2, push=np.flatnonzero(mask[b]))
+        np.testing.assert_array_equal(one.points, batch[b].points)
+        assert one.blocked_s == batch[b].blocked_s and one.clear == batch[b].clear
+        kept = p.plan(s[b], g[b], o[b], ball=balls[b], run_in=0.2)
+        differs += int(kept.blocked_s != one.blocked_s or kept.clear != one.clear)
+    assert differs >= 1  # the push changed something
+    with pytest.raises(ValueError, match="push must be booleans"):
+        p.plan_batch(s, g, o, balls=balls, push=mask.astype(int))
+    with pytest.raises(ValueError, match="push must have shape"):
+        p.plan_batch(s, g, o, balls=balls, push=mask[:, :3])
+    with pytest.raises(ValueError, match="push needs the balls"):
+        p.plan_batch(s, g, o, push=mask)
 
 
 @pytest.mark.parametrize(
