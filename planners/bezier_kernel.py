@@ -329,20 +329,6 @@ def plan(
     if fp[F_ESCAPE_WITHIN] <= 0.0:
         return
     B, k = starts.shape[0], obs.shape[1]
-    blocked = False
-    for b in range(B):
-        blocked = blocked or (ints[0, b] == 0 and per[2, b] < fp[F_ESCAPE_WITHIN])
-    if not blocked:
-        return
-    # a robot that needs it is rare: one robot's buffers only then
-    one = (
-        np.empty((1, 3)),
-        np.empty((1, points.shape[1], 2)),
-        np.empty((3, 1, points.shape[1])),
-        np.empty((4, 1)),
-        np.empty((5, 1), dtype=np.int64),
-        np.empty((1, ctrl.shape[1], 2)),
-    )
     for b in range(B):
         if ints[0, b] != 0 or not per[2, b] < fp[F_ESCAPE_WITHIN]:
             continue
@@ -351,6 +337,15 @@ def plan(
         )
         if not ok:
             continue
+        # a robot that needs it is rare: one robot's buffers only then
+        one = (
+            np.empty((1, 3)),
+            np.empty((1, points.shape[1], 2)),
+            np.empty((3, 1, points.shape[1])),
+            np.empty((4, 1)),
+            np.empty((5, 1), dtype=np.int64),
+            np.empty((1, ctrl.shape[1], 2)),
+        )
         g1 = np.empty((1, 3))
         g1[0, 0], g1[0, 1], g1[0, 2] = wx, wy, wth
         _plan_rows(
