@@ -80,10 +80,11 @@ S_ROLE, S_STALLED, S_BACKING, S_FLIPPED = range(4)
     T_CONTEST,
     T_BESIDE,
     T_STEP_OUT,
+    T_PENALTY_Y,
     T_AIM_AT,
     T_STRIKE_AT,
     T_LEN,
-) = range(40)
+) = range(41)
 
 HALF_PI = math.pi / 2
 TWO_PI = 2.0 * math.pi
@@ -119,6 +120,7 @@ def team_params(team) -> np.ndarray:
     head[T_AXIS_COS], head[T_AXIS_NEAR] = team.AXIS_COS, team.AXIS_NEAR
     head[T_CONTEST] = team.CONTEST
     head[T_BESIDE], head[T_STEP_OUT] = keeper.BESIDE, keeper.STEP_OUT
+    head[T_PENALTY_Y] = p.goal_half_width - restarts.PENALTY_POST_GAP
     head[T_AIM_AT], head[T_STRIKE_AT] = T_LEN, T_LEN + len(ap)
     out = np.concatenate([head, ap, cp])
     out.flags.writeable = False
@@ -266,7 +268,17 @@ def prepare(own, others, ball, side, tp, game, state, back_to, striker, idx, pos
             continue
         speed = 0.0
         if role == STRIKER:
-            ax, ay = strike_aim(bx, by, attack, ap)
+            if game[0] == PENALTY_KICK and game[1] == 1.0 and m > 0:  # restarts.penalty_aim
+                near, best = 0, np.inf
+                for j in range(m):
+                    d = math.hypot(others[j, 0] - attack * hl, others[j, 1])
+                    if d < best:
+                        near, best = j, d
+                ax, ay = attack * hl, tp[T_PENALTY_Y]
+                if others[near, 1] > 0.0:
+                    ay = -ay
+            else:
+                ax, ay = strike_aim(bx, by, attack, ap)
             x, y, th, length, speed = _strike(x0, y0, th0, bx, by, bvx, bvy, ax, ay, tp)
             if not (x * side > front and abs(y) < ga_hw + margin):
                 goals[i, 0], goals[i, 1], goals[i, 2] = x, y, th
@@ -313,14 +325,16 @@ def prepare(own, others, ball, side, tp, game, state, back_to, striker, idx, pos
                 continue
             if role == STRIKER and (ours or phase == FREE_BALL):
                 continue
-            x, y = goals[i, 0], goals[i, 1]
+            x, y, th = goals[i, 0], goals[i, 1], goals[i, 2]
             if phase == KICKOFF:
                 x = side * max(side * x, r)
                 if not ours:
                     x, y = _out_of_disc(x, y, 0.0, 0.0, tp[T_CIRCLE] + r, side)
             elif phase == PENALTY_KICK:
                 goal = 1.0 if sx > 0 else -1.0
-                x = goal * min(goal * x, -r)
+                x = goal * min(goal * x, -r - restarts.PENALTY_WAIT_GAP)
+                if x != goals[i, 0]:
+                    y, th = own[i, 1], own[i, 2]
             elif phase == GOAL_KICK:
                 if not ours:
                     goal = 1.0 if sx > 0 else -1.0
@@ -329,8 +343,8 @@ def prepare(own, others, ball, side, tp, game, state, back_to, striker, idx, pos
                         x = goal * pfront
             else:
                 x, y = _out_of_disc(x, y, sx, sy, tp[T_FREE_BALL] + r, side)
-            if x != goals[i, 0] or y != goals[i, 1]:
-                goals[i, 0], goals[i, 1] = x, y
+            if x != goals[i, 0] or y != goals[i, 1] or th != goals[i, 2]:
+                goals[i, 0], goals[i, 1], goals[i, 2] = x, y, th
                 arrive[i], run_in[i] = 0.0, 0.0
 
     # Team._unjam

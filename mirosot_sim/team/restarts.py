@@ -30,6 +30,7 @@ def hold(
     pitch: Pitch,
     radius: float,
     free_ball_distance: float,
+    robots: list | None = None,
 ) -> np.ndarray:
     """Move the targets of the robots that must wait out of the places the restart
     forbids them (in place on ``goals``, ``arrive``, ``run_in``: arrays, or lists with a
@@ -37,7 +38,9 @@ def hold(
 
     ``side``: the goal ``team`` defends; ``radius``: the robot's half-diagonal (m), the
     margin it keeps from a forbidden region; ``free_ball_distance``: Law 13's distance (m)
-    of the robots from a free ball's spot."""
+    of the robots from a free ball's spot; ``robots``: the team's rows (x, y, θ, ...),
+    for the robots held back at a penalty kick, which wait straight back from where they
+    stand (None: at their targets' y and heading)."""
     n = len(roles)
     held = np.zeros(n, dtype=bool)
     if game is None or not game.restart:
@@ -57,9 +60,12 @@ def hold(
             if not ours:
                 x, y = _out_of_disc(x, y, 0.0, 0.0, pitch.centre_circle_radius + m, side)
         elif game.phase == "penalty_kick":
-            # everyone but the taker and the keeper in the other half
+            # everyone but the taker and the keeper in the other half, waiting a little
+            # back from its line (a robot sliding along the line itself strays over it)
             goal = 1 if sx > 0 else -1
-            x = goal * min(goal * x, -m)
+            x = goal * min(goal * x, -m - PENALTY_WAIT_GAP)
+            if robots is not None and x != float(goals[i][0]):
+                y, th = float(robots[i][1]), float(robots[i][2])
         elif game.phase == "goal_kick":
             if not ours:  # the attackers out of the penalty area they were moved from
                 goal = 1 if sx > 0 else -1
@@ -68,12 +74,38 @@ def hold(
                     x = goal * front
         else:  # free ball: everyone else keeps Law 13's distance from the spot
             x, y = _out_of_disc(x, y, sx, sy, free_ball_distance + m, side)
-        if (x, y) != (float(goals[i][0]), float(goals[i][1])):
+        if (x, y, th) != tuple(float(v) for v in goals[i]):
             goals[i] = (x, y, th)
             arrive[i] = 0.0
             run_in[i] = 0.0
             held[i] = True
     return held
+
+
+# m farther from the halfway line than their half-diagonal that the robots waiting out a
+# penalty kick keep (their paths along it bulge a few cm while they turn)
+PENALTY_WAIT_GAP = 0.1
+
+# m between a penalty's aim and the post nearer it: the ball (21 mm) passes 14 mm inside
+# the post, within the few degrees a Bezier striker holds from the spot (README: penalty)
+PENALTY_POST_GAP = 0.035
+
+
+def penalty_aim(others: list, attack: int, pitch: Pitch) -> tuple[float, float]:
+    """(x, y) m a penalty kick at the goal on ``attack`` (±1) is aimed at: PENALTY_POST_GAP
+    inside the post on the side away from the robot of ``others`` (rows x, y, ...: plain
+    floats; at least one) nearest that goal's centre, its keeper (+y when it stands at 0).
+    From the spot the keeper reaches a shot at its middle, as it does one along the
+    ball's line to the goal's centre (the aim of play): measured in README "Penalty
+    kicks"."""
+    gx = attack * pitch.half_length
+    near, best = 0, math.inf
+    for j, row in enumerate(others):
+        d = math.hypot(row[0] - gx, row[1])
+        if d < best:
+            near, best = j, d
+    y = pitch.goal_half_width - PENALTY_POST_GAP
+    return gx, -y if others[near][1] > 0.0 else y
 
 
 def _out_of_disc(x: float, y: float, cx: float, cy: float, r: float, side: int):

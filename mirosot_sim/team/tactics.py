@@ -215,9 +215,10 @@ class Tactics:
         goals, arrive, run_in = self.target_rows(roles, robots, ball, side)
         return np.array(goals).reshape(len(roles), 3), np.array(arrive), np.array(run_in)
 
-    def target_rows(self, roles: list[Role], robots, ball, side: int):
+    def target_rows(self, roles: list[Role], robots, ball, side: int, striker_aim=None):
         """:meth:`targets` as lists: (x, y, θ) per robot, arrival speeds, run-in lengths
-        (for a team that adjusts them before it makes arrays)."""
+        (for a team that adjusts them before it makes arrays); ``striker_aim`` (x, y): where the
+        striker aims instead of :func:`strike_aim` (a penalty kick: ``restarts``)."""
         p, m = self.pitch, self.margin
         attack = -side
         rows = robots.tolist() if hasattr(robots, "tolist") else robots
@@ -246,7 +247,9 @@ class Tactics:
                 continue
             speed = 0.0
             if role == striker:
-                aim = strike_aim(bx, by, attack, p, self.strike)
+                aim = striker_aim
+                if aim is None:
+                    aim = strike_aim(bx, by, attack, p, self.strike)
                 pose, length, speed = self._strike(rows[i], ball, aim)
                 x, y, th = pose
                 if not (x * side > front and abs(y) < p.goal_area_half_width + m):

@@ -12,7 +12,7 @@ import numpy as np
 from mirosot_sim.physics.drive import RobotSpec
 from mirosot_sim.pitch import Pitch
 from mirosot_sim.state import GameState
-from mirosot_sim.team.restarts import hold
+from mirosot_sim.team.restarts import hold, penalty_aim
 from mirosot_sim.team.roles import Role, RoleKeeper, time_to_ball
 from mirosot_sim.team.striking import CONTEST, FIELD_MARGIN, contesting
 from mirosot_sim.team.tactics import Tactics
@@ -300,10 +300,14 @@ class Team:
         depth = [hl - side * r[0] for r in rows]
         roles = self.roles.assign(cost, depth)
         self._state[0] = roles
-        goals, arrive, run_in = self.tactics.target_rows(roles, rows, b, side)
+        aim = None  # a penalty kick is aimed past the keeper (when there is one to beat)
+        penalty = game is not None and game.phase == "penalty_kick" and game.takes(self.name)
+        if penalty and len(others):
+            aim = penalty_aim(others.tolist(), -side, self._pitch)
+        goals, arrive, run_in = self.tactics.target_rows(roles, rows, b, side, aim)
         hold(
             game, self.name, side, roles, goals, arrive, run_in,
-            self._pitch, self.robot.radius, self.free_ball_distance,
+            self._pitch, self.robot.radius, self.free_ball_distance, rows,
         )  # fmt: skip
         self._unjam(rows, goals, arrive, run_in)
         self._axes(rows, goals, arrive, run_in)
