@@ -393,6 +393,15 @@ class Referee:
         detail = f"{count} {team} robots in {_other(team)}'s goal area"
         return self._goal_kick(-side, t, by, detail)
 
+    def award_penalty(self, team: str, detail: str = "awarded") -> list[Event]:
+        """Award ``team`` ('blue' or 'yellow') a penalty kick at the other team's goal now,
+        as Law 8 does for crowding (drills: ``mirosot_sim.scenarios.penalty``); places
+        the ball and the robots and returns the call."""
+        if team not in ("blue", "yellow"):
+            raise ValueError(f"team must be 'blue' or 'yellow', got {team!r}")
+        defender = _other(team)
+        return self._penalty(team, self._sides[defender], self.world.t, detail)
+
     def _penalty(self, attacker: str, side: int, t: float, detail: str) -> list[Event]:
         """Law 8: a penalty for ``attacker`` at the goal on ``side``."""
         pitch, placer = self.pitch, self.placer
