@@ -41,12 +41,14 @@ def penalty_kick(
     league: str = "middle",
     keeper_spread: float = 0.06,
     seconds: float = SECONDS,
+    preset: str | None = None,
 ) -> PenaltyResult:
     """Blue's team (planner ``taker``) takes a penalty at yellow's goal (planner
     ``keeper``): 0.5-2 s of seeded play first (where the others stand), then the award,
     the keeper moved to a seeded y within ``keeper_spread`` m of the goal's centre on its
-    line (the referee puts it at the centre)."""
-    match = Match.from_config(league, blue=taker, yellow=keeper, seed=seed)
+    line (the referee puts it at the centre); ``preset``: ``ideal``, ``real`` or a preset
+    TOML path (None: the league's)."""
+    match = Match.from_config(league, blue=taker, yellow=keeper, seed=seed, preset=preset)
     rng = np.random.default_rng([seed, 0x9E4A])
     frames = int(rng.integers(30, 120))
     keeper_y = float(rng.uniform(-keeper_spread, keeper_spread))
