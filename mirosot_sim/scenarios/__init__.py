@@ -1,6 +1,15 @@
 """Seeded scenario suites run in the physics world: every trial drives a real robot."""
 
+from mirosot_sim.scenarios.penalty import PenaltyResult, penalty_kick
 from mirosot_sim.scenarios.strike import StrikeScene, StrikeSuite, strike_scenes
 from mirosot_sim.scenarios.trial import StrikeResult, StrikeRunner
 
-__all__ = ["StrikeResult", "StrikeRunner", "StrikeScene", "StrikeSuite", "strike_scenes"]
+__all__ = [
+    "PenaltyResult",
+    "StrikeResult",
+    "StrikeRunner",
+    "StrikeScene",
+    "StrikeSuite",
+    "penalty_kick",
+    "strike_scenes",
+]

@@ -9,7 +9,7 @@ from mirosot_sim.match import Match
 from mirosot_sim.match.commands import WheelCommand
 from mirosot_sim.pitch import Pitch
 from mirosot_sim.state import GameState
-from mirosot_sim.team.restarts import hold
+from mirosot_sim.team.restarts import PENALTY_WAIT_GAP, hold
 from mirosot_sim.team.roles import Role
 
 ROLES = [Role.GOALKEEPER, Role.STRIKER, Role.DEFENDER, Role.SUPPORTER, Role.DEFENDER]
@@ -37,6 +37,32 @@ def test_at_a_penalty_only_the_taker_and_the_keeper_may_go_into_that_half():
             else:
                 assert goals[i, 0] <= -0.053 and goals[i, 1] == before[i, 1]
                 assert held[i] and arrive[i] == 0.0 and run_in[i] == 0.0
+
+
+def test_at_a_penalty_the_held_robots_wait_straight_back_from_where_they_stand():
+    """Held back, a robot waits PENALTY_WAIT_GAP behind its margin from the halfway line, at
+    its own y and heading (not sliding along the line to its target's y); a robot whose
+    target is already far enough back keeps it."""
+    pitch = Pitch.from_config(load_league("middle").pitch)
+    spot = pitch.penalty_spot(1)
+    game = GameState("penalty_kick", "yellow", (float(spot[0]), float(spot[1])), 0.0)
+    goals, arrive, run_in = targets((0.9, 0.0), (0.6, 0.1), (0.05, -0.2), (-0.4, 0.3), (0.2, 0))
+    before = goals.copy()
+    rows = [
+        (0.9, 0.0, 0.0),
+        (0.3, -0.35, 1.0),
+        (0.06, 0.12, -2.0),
+        (-0.5, 0.2, 0.5),
+        (0.1, 0.4, 3.0),
+    ]
+    held = hold(game, "blue", -1, ROLES, goals, arrive, run_in, pitch, 0.053, 0.25, rows)
+    np.testing.assert_array_equal(goals[0], before[0])  # the keeper
+    np.testing.assert_array_equal(goals[3], before[3])  # far enough back already
+    assert not held[0] and not held[3]
+    for i in (1, 2, 4):
+        assert held[i] and arrive[i] == 0.0 and run_in[i] == 0.0
+        assert goals[i, 0] == -0.053 - PENALTY_WAIT_GAP
+        assert (goals[i, 1], goals[i, 2]) == rows[i][1:], i
 
 
 def test_in_play_nothing_is_held():
