@@ -199,11 +199,10 @@ class StrikeRunner:
                 t0 = time.perf_counter()
                 with tracker.plan_timer():
                     goal, run_in, speed = strike_goal(start, ball, scene.aim, self.strike)
-                    robots = seen[1:, :2]
                     path = self.planner.plan(
                         start,
                         goal,
-                        robots,
+                        seen[1:, :2],
                         ball=ball[:2],
                         run_in=run_in,
                         face=face,

@@ -95,9 +95,8 @@ def penalty_aim(others: list, attack: int, pitch: Pitch) -> tuple[float, float]:
     """(x, y) m a penalty kick at the goal on ``attack`` (±1) is aimed at: PENALTY_POST_GAP
     inside the post on the side away from the robot of ``others`` (rows x, y, ...: plain
     floats; at least one) nearest that goal's centre, its keeper (+y when it stands at 0).
-    From the spot the keeper reaches a shot at its middle, as it does one along the
-    ball's line to the goal's centre (the aim of play): measured in README "Penalty
-    kicks"."""
+    Play's aim, along the ball's line to the goal's centre, is from the spot the keeper's
+    middle, and the keeper saved those kicks (README "Penalty kicks")."""
     gx = attack * pitch.half_length
     near, best = 0, math.inf
     for j, row in enumerate(others):
