@@ -393,6 +393,12 @@ class Referee:
         detail = f"{count} {team} robots in {_other(team)}'s goal area"
         return self._goal_kick(-side, t, by, detail)
 
+    def resume_play(self) -> None:
+        """Play on from now, every law's clock restarted (drills that place the robots and
+        the ball themselves: ``mirosot_sim.scenarios.defence``); no call is made."""
+        self._game = GameState("play", since=self.world.t)
+        self._reset_timers()
+
     def award_penalty(self, team: str, detail: str = "awarded") -> list[Event]:
         """Award ``team`` ('blue' or 'yellow') a penalty kick at the other team's goal now,
         as Law 8 does for crowding (drills: ``mirosot_sim.scenarios.penalty``); places

@@ -106,3 +106,18 @@ def test_game_states_are_checked_and_frozen():
         GameState("play", None, (0.0, 0.0), 0.0)
     with pytest.raises(ValueError, match="'red'"):
         GameState("kickoff", "red", (0.0, 0.0), 0.0)
+
+
+def test_resume_play_is_play_from_now_with_the_laws_clocks_restarted(match):
+    """A drill's placement: play at once (not the kick-off), and a ball held still is a
+    free ball ``stalemate_seconds`` after the resumption, not counted from before it."""
+    world, ref = match(stalemate_seconds=1.0, restart_seconds=30.0)
+    park_all(world)
+    world.place_ball(0.3, -0.3)
+    run(world, ref, 0.8)  # the ball has lain still 0.8 s (the kick-off not yet played)
+    ref.resume_play()
+    assert ref.game == GameState("play", since=world.t)
+    resumed = world.t
+    assert run(world, ref, 0.9) == []  # 1.7 s still in all, 0.9 s since the resumption
+    (e,) = run(world, ref, 0.2)
+    assert e.kind == "free_ball" and e.t == pytest.approx(resumed + 1.0, abs=world.control_dt)
