@@ -139,3 +139,19 @@ def test_draw_strikes_draws_the_trials_it_is_given_and_rejects_bad_input(tmp_pat
         assert r.returncode == 2, r.stderr
         assert len(r.stderr.strip().splitlines()) == 1 and needle in r.stderr, r.stderr
         assert not target.exists()
+
+
+def test_drill_defence_prints_a_row_per_defender_and_refuses_an_unknown_planner():
+    out = run(
+        str(SCRIPTS / "drill_defence.py"), "--drills", "2", "--defenders", "straight",
+        "--workers", "1",
+    )  # fmt: skip
+    row = next(line for line in out.splitlines() if line.startswith("straight "))
+    counts = [int(v) for v in row.split("]")[1].split()]
+    assert sum(counts) == 2  # every drill has one outcome
+    r = subprocess.run(
+        [sys.executable, str(SCRIPTS / "drill_defence.py"), "--attacker", "nope"],
+        capture_output=True, text=True, timeout=120,
+    )  # fmt: skip
+    assert r.returncode == 2 and "unknown planner 'nope'" in r.stderr
+    assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
