@@ -43,7 +43,8 @@ def strike_config(league: LeagueConfig, **overrides: float) -> StrikeConfig:
 # against straight, 20 halves each (seeds 0-9, both colours): goal difference -0.10
 # [-0.75, +0.55] a game at 0.10 m; -0.85 [-1.55, -0.15] at 0.16 m, -0.60 [-1.24, +0.04]
 # at 0.21 m, -0.90 [-1.45, -0.35] at 0; at 0.10 m plus any opponent standing still
-# (under 0.1 m/s) within 0.21 m, -0.70 [-1.43, +0.03], though on the strike suite that
+# (under 0.1 m/s) within 0.21 m, -0.70 [-1.43, +0.03] (and 33 halves of seeds 0-16, on
+# the penalty aim: -1.15 [-1.77, -0.53], 37:75 goals), though on the strike suite that
 # rule raised bezier_like's ok@30° from 351 to 358 and 340 to 344 trials of ~393 (seeds
 # 0-199, 200-399): a lone striker's gain, a team's loss.
 CONTEST = 0.10
