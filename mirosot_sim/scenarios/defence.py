@@ -19,6 +19,7 @@ import numpy as np
 
 from mirosot_sim.match import Match
 from mirosot_sim.pitch import Pitch
+from mirosot_sim.team.tactics import clamp_limits
 
 SECONDS = 8.0  # a drill's length (s)
 # the ball starts this far (m) from the goal line defended, ...
@@ -74,8 +75,8 @@ def defence_scene(seed: int, pitch: Pitch, keeper_x: float, n_blue: int = 5, n_y
     hl, hw = pitch.half_length, pitch.half_width
     ga_x = hl - pitch.goal_area_depth - 0.06  # |x| of the goal area's front, and room
     ga_y = pitch.goal_area_half_width + 0.06
-    wall = 0.07  # a robot's half-diagonal and a little: clear of the walls
-    cut = hl + hw - pitch.corner - wall / math.sqrt(0.5)
+    # clear of the walls and the corners by a robot's half-diagonal and a little
+    xl, yl, cut = clamp_limits(pitch, 0.07)
 
     def in_goal_area(x: float, y: float) -> bool:
         return x < -ga_x and abs(y) < ga_y
@@ -92,7 +93,7 @@ def defence_scene(seed: int, pitch: Pitch, keeper_x: float, n_blue: int = 5, n_y
     teams: dict[str, list[tuple[float, float, float]]] = {"blue": [], "yellow": []}
 
     def free(x: float, y: float) -> bool:
-        if abs(x) > hl - wall or abs(y) > hw - wall or abs(x) + abs(y) > cut:
+        if abs(x) > xl or abs(y) > yl or abs(x) + abs(y) > cut:
             return False
         if in_goal_area(x, y):
             return False
