@@ -8,8 +8,12 @@ robot touches the ball first is void. Prints, per planner, the success shares wi
 Wilson intervals, the time to the touch, robot contacts per trial, distance driven, wall
 time per replan and the count of each failure.
 
-    python scripts/bench_strike.py [--trials 200] [--families open,wall] [--workers 2]
+    python scripts/bench_strike.py [--planners bezier_like,univector:margin=0.0]
+                                   [--trials 200] [--families open,wall] [--workers 2]
                                    [--preset ideal|real] [--breakdown] [--failures F.csv]
+
+``--planners``: names, or configurations as the tournament takes them (NAME:KEY=VALUE,
+each its own row); an unknown planner or parameter exits 2 before any trial runs.
 
 ``--breakdown``: ok@30° per kind of scene (the ball at rest or rolling; at a side wall, an
 end wall or in a corner; how many other robots), to see where a planner loses.
@@ -24,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import dataclasses
 import io
 import math
 import os
@@ -35,6 +40,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)  # run from a checkout without installing
 
 from mirosot_sim.batch.records import write_text_atomic  # noqa: E402
+from mirosot_sim.batch.spec import PlannerSpec, parse_planners  # noqa: E402
 from mirosot_sim.scenarios import StrikeRunner, strike_scenes  # noqa: E402
 from mirosot_sim.scenarios.stats import mean_ci, wilson  # noqa: E402
 from mirosot_sim.scenarios.strike import WALL_KINDS  # noqa: E402
@@ -44,12 +50,14 @@ _RUNNERS: dict[tuple[str, str], StrikeRunner] = {}
 
 
 def _run(job):
-    name, family, seed, preset = job
-    runner = _RUNNERS.get((name, preset))
+    spec, family, seed, preset = job
+    runner = _RUNNERS.get((spec.label, preset))
     if runner is None:
-        runner = _RUNNERS[(name, preset)] = StrikeRunner(name, preset=preset)
+        runner = StrikeRunner(spec.name, spec.kwargs, preset=preset)
+        _RUNNERS[(spec.label, preset)] = runner
     scene = strike_scenes(1, family, first_seed=seed)[0]
-    return runner.run(scene), _kind(scene)
+    # a result is named by its configuration: two of one planner are two rows
+    return dataclasses.replace(runner.run(scene), planner=spec.label), _kind(scene)
 
 
 BALL_KINDS = ("at rest", "rolling", "side wall", "end wall", "corner")
@@ -69,7 +77,11 @@ def _kind(scene) -> tuple[str, str]:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    ap.add_argument("--planners", default=",".join(list_planners()))
+    ap.add_argument(
+        "--planners",
+        default=",".join(list_planners()),
+        help="comma-separated names or configurations NAME[:KEY=VALUE...] (default: all)",
+    )
     ap.add_argument("--trials", type=int, default=200, help="scenes per family (default 200)")
     ap.add_argument("--families", default="open,wall")
     ap.add_argument("--first-seed", type=int, default=0)
@@ -78,11 +90,15 @@ def main() -> None:
     ap.add_argument("--breakdown", action="store_true", help="ok@30° per kind of scene")
     ap.add_argument("--failures", help="write the trials that failed at 30° to this CSV")
     args = ap.parse_args()
-    names = [n.strip() for n in args.planners.split(",") if n.strip()]
+    try:
+        specs: list[PlannerSpec] = parse_planners(args.planners)
+    except ValueError as exc:
+        ap.exit(2, f"bench_strike.py: {exc}\n")
+    names = [spec.label for spec in specs]
     families = [f.strip() for f in args.families.split(",") if f.strip()]
     jobs = [
         (n, f, s, args.preset)
-        for n in names
+        for n in specs
         for f in families
         for s in range(args.first_seed, args.first_seed + args.trials)
     ]
@@ -103,10 +119,11 @@ def main() -> None:
     if sys.stderr.isatty():
         print(file=sys.stderr)
     wall = time.perf_counter() - t0
+    w = max(12, *map(len, names))  # the planner column: the longest configuration
     for family in [*families, "all"] if len(families) > 1 else families:
         print(f"\nfamily: {family}")
         print(
-            f"{'planner':12s} {'ok@15°':>20s} {'ok@30°':>20s} {'touch s':>8s} {'contacts':>8s} "
+            f"{'planner':{w}s} {'ok@15°':>20s} {'ok@30°':>20s} {'touch s':>8s} {'contacts':>8s} "
             f"{'dist m':>7s} {'µs/plan':>8s}  failures (timeout / off angle / stalled), void"
         )
         for name in names:
@@ -125,7 +142,7 @@ def main() -> None:
             fails = [sum(r.outcome == k for r in valid) for k in ("timeout", "stalled")]
             void = len(rs) - n
             print(
-                f"{name:12s} {cells[0]:>20s} {cells[1]:>20s} {t:8.2f} {contacts:8.3f} "
+                f"{name:{w}s} {cells[0]:>20s} {cells[1]:>20s} {t:8.2f} {contacts:8.3f} "
                 f"{dist:7.2f} {us:8.0f}  {fails[0]} / {off} / {fails[1]}, {void}"
             )
     print(
@@ -144,10 +161,11 @@ def _breakdown(names, results, kinds) -> None:
     """ok@30° with its Wilson interval per kind of scene (void trials left out)."""
     seen = {k[0] for k in kinds}
     groups = [g for g in BALL_KINDS if g in seen] + list(CROWD_KINDS)
-    print(f"\nok@30° by kind of scene (trials)\n{'planner':12s}", end="")
+    w = max(12, *map(len, names))
+    print(f"\nok@30° by kind of scene (trials)\n{'planner':{w}s}", end="")
     print("".join(f" {g:>22s}" for g in groups))
     for name in names:
-        row = f"{name:12s}"
+        row = f"{name:{w}s}"
         for g in groups:
             sel = [
                 r

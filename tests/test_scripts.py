@@ -108,6 +108,24 @@ def test_bench_strike_lists_the_trials_that_failed_and_breaks_them_down(tmp_path
     assert [p.name for p in failures.parent.iterdir()] == ["failed.csv"]  # no temporary left
 
 
+def test_bench_strike_takes_configurations_and_refuses_bad_ones():
+    """A planner with parameters is its own row (two of one planner, two rows); an unknown
+    planner or parameter exits 2 with one line, before any trial runs."""
+    out = run(
+        str(SCRIPTS / "bench_strike.py"), "--trials", "1", "--families", "open",
+        "--planners", "straight,straight:margin=0.0", "--workers", "1",
+    )  # fmt: skip
+    rows = [line.split()[0] for line in out.split("family: open")[1].splitlines()[2:4]]
+    assert rows == ["straight", "straight:margin=0.0"]
+    for bad, said in (("nope", "unknown planner 'nope'"), ("bezier:margn=1", "'margn'")):
+        r = subprocess.run(
+            [sys.executable, str(SCRIPTS / "bench_strike.py"), "--planners", bad],
+            capture_output=True, text=True, timeout=120,
+        )  # fmt: skip
+        assert r.returncode == 2 and said in r.stderr, r.stderr
+        assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
 def test_draw_strikes_draws_the_trials_it_is_given_and_rejects_bad_input(tmp_path):
     """A PNG of the named trials, one line each on stdout; a bad scene, a missing CSV or a
     bad row exit 2 with one line and write nothing."""
