@@ -167,9 +167,13 @@ def test_drill_defence_prints_a_row_per_defender_and_refuses_an_unknown_planner(
     row = next(line for line in out.splitlines() if line.startswith("straight "))
     counts = [int(v) for v in row.split("]")[1].split()]
     assert sum(counts) == 2  # every drill has one outcome
-    r = subprocess.run(
-        [sys.executable, str(SCRIPTS / "drill_defence.py"), "--attacker", "nope"],
-        capture_output=True, text=True, timeout=120,
-    )  # fmt: skip
-    assert r.returncode == 2 and "unknown planner 'nope'" in r.stderr
-    assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    for args, said in (
+        (("--attacker", "nope"), "unknown planner 'nope'"),
+        (("--defenders", "bezier_like:margn=0"), "unknown parameter 'margn'"),
+    ):
+        r = subprocess.run(
+            [sys.executable, str(SCRIPTS / "drill_defence.py"), *args],
+            capture_output=True, text=True, timeout=120,
+        )  # fmt: skip
+        assert r.returncode == 2 and said in r.stderr, r.stderr
+        assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
