@@ -77,6 +77,10 @@ class BezierConfig(ClearanceConfig):
     both colours: -13 goals in 9 games); the team backs a stalled robot off by itself.
     """
 
+    # m beyond the bounding circles: none (clearance 0.106 m). A robot that keeps 4.5 cm
+    # more off every robot cedes the ball and the goal mouth to opponents that don't:
+    # README, "Matches", for the drill, the matches and the strike suite that chose it
+    margin: float = 0.0
     ahead_base: float = 0.05
     ahead_gain: float = 0.15
     ahead_max_fraction: float = 0.4

@@ -41,12 +41,13 @@ PUSH_RUN_IN = 0.05
 # m between the centres of a keeper standing beside a ball and that ball: its half size
 # and the ball's radius (0.059) and 6 mm; within the planners' strike_radius (0.07), so
 # that the ball it stands by blocks neither of its faces (a ball within their clearance,
-# 0.15 m, blocks the face towards it: the keeper turned round on the spot beside it,
-# and its corners swept the ball in)
+# 0.106 m for the Bézier planners, 0.151 m for the others, blocks the face towards it:
+# the keeper turned round on the spot beside it, and its corners swept the ball in)
 BESIDE = 0.065
-# m: a ball at the goal line this near the keeper's spot at a post (its planners'
-# clearance, 0.053 + 0.053 + 0.045) blocks its face there, and the keeper turned on the
-# spot: it steps out beside the post to stand by such a ball instead
+# m: a ball at the goal line this near the keeper's spot at a post (the clearance of a
+# planner with a 4.5 cm margin, 0.053 + 0.053 + 0.045; the Bézier planners' 0.106 lies
+# within it) blocks its face there, and the keeper turned on the spot: it steps out
+# beside the post to stand by such a ball instead
 STEP_OUT = 0.151
 # m: a ball the keeper pushes along its goal line clears the posts and meets its face by
 # this much

@@ -46,7 +46,8 @@ def strike_config(league: LeagueConfig, **overrides: float) -> StrikeConfig:
 # (under 0.1 m/s) within 0.21 m, -0.70 [-1.43, +0.03] (and 33 halves of seeds 0-16, on
 # the penalty aim: -1.15 [-1.77, -0.53], 37:75 goals), though on the strike suite that
 # rule raised bezier_like's ok@30° from 351 to 358 and 340 to 344 trials of ~393 (seeds
-# 0-199, 200-399): a lone striker's gain, a team's loss.
+# 0-199, 200-399): a lone striker's gain, a team's loss. (All at the Bézier paths' old
+# 4.5 cm margin; with none, the contact pose is within their clearance less often.)
 CONTEST = 0.10
 
 

@@ -6,7 +6,9 @@ pose and aim were compiled (numba's libm hypot differs from Python's in the last
 and then; the numpy digest stayed), with the camera, estimator, radio and drive model
 made to raise: none of them runs under the ideal preset; the match's re-made again when a
 path near its goal may no longer pass through the ball from its far side, branch hit, and
-for the keeper on its goal line, mirosot_sim.team.keeper, branch keep).
+for the keeper on its goal line, mirosot_sim.team.keeper, branch keep; and when the
+Bézier paths' margin went from 4.5 cm to none, on an AMD EPYC only: the AVX-512
+digests of before were dropped, as no machine here has AVX-512 to re-make them).
 
 A change that is meant to alter play (team play, physics) changes these digests too:
 re-make them with ``python tests/match/test_ideal_unchanged.py`` on the code whose play
@@ -15,7 +17,7 @@ is the reference, and say so in the commit.
 The match's digest also depends on the CPU: numpy (and numba's libm) pick SIMD code paths
 by the machine's features, and their sines and square roots differ in the last bit
 between them (the world's digest does not: chipmunk is plain C). The same commit
-(b4631a0, where the digests below were made) gives the second match digest on an AMD
+(b4631a0) gave one match digest on an Intel Xeon with AVX-512 and another on an AMD
 EPYC with AVX2 and no AVX-512. Each machine kind's reference is kept: a digest matching
 none of them is a change of play, or a new kind of machine (then re-make the digests on
 it at a commit whose play is the reference, and add them).
@@ -37,17 +39,11 @@ from mirosot_sim.state import TEAMS
 DIGESTS = {
     "compiled": (
         "2f5926071e3e7a475fa85992a63019f17e15b0ecd4e0f8ae8702e86e9160e25f",
-        (
-            "6f97548d23dc41c6c629ff7fa8fd768b7807f315e8e4e25959921ca6e0ba6e27",
-            "ceea198b1ac371ebc02ee382b500275d57ec01ff3ef082c2d9c757ca2ec81afc",  # AVX2
-        ),
+        ("a334c7ef8d16910a299ed5f63bd7366847d7a1c82ecccd054ebfedd16cd202f9",),  # AVX2
     ),
     "numpy": (
         "4710f2d1f258db1070529b3cb76ced24fcc09ef25f1ab794b8e0a6838d019712",
-        (
-            "1e166ae30ed0f5fed9a285882eda7bfb08a2b16f5b438ef497a329c4f2ccb7c2",
-            "16297d1dc9775adee18c26e6cf332aee099158cfb11e92094f0402bde26b6a80",  # AVX2
-        ),
+        ("d2d19866584685c2f8da95306658eebfc6eb9e426c745fb3efc191d6bb1f37b1",),  # AVX2
     ),
 }
 

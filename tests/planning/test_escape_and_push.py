@@ -27,10 +27,11 @@ BEZIER = ["bezier_like", "bezier"]
 
 @pytest.mark.parametrize("name", BEZIER)
 def test_a_robot_facing_an_obstacle_it_touches_is_sent_straight_out_from_it(name):
+    # the scene was drawn for a 4.5 cm margin (the obstacle within the clearance, 0.151 m)
     start, goal, ahead = (0.0, 0.0, 0.0, 0.0), (0.6, 0.0, 0.0), (0.12, 0.0)
-    stuck = get_planner(name, escape_within=0.0).plan(start, goal, [ahead])
+    stuck = get_planner(name, escape_within=0.0, margin=0.045).plan(start, goal, [ahead])
     assert not stuck.clear and stuck.blocked_s < 0.05  # what the escape is for
-    p = get_planner(name, escape_within=0.05)
+    p = get_planner(name, escape_within=0.05, margin=0.045)
     R = p.config.clearance
     for compiled in (True, False) if accel.available() else (False,):
         with accel.forced(compiled):
@@ -83,10 +84,23 @@ def _drive(planner, goal, others, seconds=4.0):
 @pytest.mark.parametrize("name", BEZIER)
 def test_in_the_physics_a_robot_nose_to_nose_with_another_goes_round_it(name):
     """Nose to nose with a still robot 12 cm ahead (4.5 cm between their faces), its goal
-    beyond it: it backs off, goes round and arrives, never touching the other robot
-    (7.5 cm squares: 7.5 cm apart at the least)."""
+    beyond it: with the escape at a 4.5 cm margin it backs off, goes round and arrives,
+    never touching the other robot (7.5 cm squares: 7.5 cm apart at the least)."""
     goal, other = (0.6, 0.0, 0.0), [(0.12, 0.0)]
-    closest, end = _drive(get_planner(name, escape_within=0.05, **LEAGUE_FIELD), goal, other)
+    planner = get_planner(name, escape_within=0.05, margin=0.045, **LEAGUE_FIELD)
+    closest, end = _drive(planner, goal, other)
+    assert math.hypot(end[0] - goal[0], end[1] - goal[1]) < 0.05, end
+    assert closest > 0.075, closest
+
+
+@pytest.mark.parametrize("name", BEZIER)
+@pytest.mark.parametrize("ahead", [0.10, 0.12, 0.14, 0.16])
+def test_by_default_a_robot_nose_to_nose_with_another_goes_round_it(name, ahead):
+    """The same with the shipped parameters (no margin beyond the bounding circles, no
+    escape), the still robot 10-16 cm ahead: it arrives, never touching it. (At a 4.5 cm
+    margin it stood still behind a robot 12 cm ahead.)"""
+    goal = (0.6, 0.0, 0.0)
+    closest, end = _drive(get_planner(name, **LEAGUE_FIELD), goal, [(ahead, 0.0)])
     assert math.hypot(end[0] - goal[0], end[1] - goal[1]) < 0.05, end
     assert closest > 0.075, closest
 
@@ -162,11 +176,14 @@ def test_contesting_is_the_robots_at_the_ball_but_a_keeper_in_its_goal_area():
     assert contesting(0.95, 0.0, keeper, -1, pitch) == [0]
 
 
-@pytest.mark.parametrize("other", [(0.30, 0.09), (0.28, -0.09), (0.27, 0.08)])
+@pytest.mark.parametrize("other", [(0.28, 0.08), (0.28, -0.08), (0.27, 0.08)])
 def test_a_striker_pushes_past_an_opponent_at_the_ball(other, monkeypatch):
-    """A still opponent 9 cm from the ball, beside the contact pose (within the
+    """A still opponent 8 cm from the ball, beside the contact pose (within the
     planners' clearance of it): the strike trial's striker, by the team's rule, may push
     it and strikes square; told to keep clear of it, it stalls beside it."""
+    contact = (0.3 - 0.059, 0.0)  # the ball's centre less the robot's half size and its radius
+    clearance = get_planner("bezier_like").config.clearance
+    assert math.hypot(other[0] - contact[0], other[1] - contact[1]) < clearance
     scene = StrikeScene(
         "open", 0, (-0.5, 0.0, 0.0, 0.0), (0.3, 0.0, 0.0, 0.0), (1.1, 0.0),
         ((*other, 0.0),), (False,),
