@@ -11,6 +11,7 @@ from mirosot_sim.config.loader import (
 from mirosot_sim.config.schema import (
     GRAVITY,
     BallConfig,
+    CalibrationConfig,
     DriveConfig,
     EstimatorConfig,
     FormationsConfig,
@@ -32,6 +33,7 @@ __all__ = [
     "BallConfig",
     "ConfigError",
     "DriveConfig",
+    "CalibrationConfig",
     "EstimatorConfig",
     "FormationsConfig",
     "LeagueConfig",

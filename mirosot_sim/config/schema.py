@@ -158,6 +158,17 @@ class EstimatorConfig:
 
 
 @dataclass(frozen=True)
+class CalibrationConfig:
+    """A team's online calibration of its robots' wheels (``mirosot_sim.team.calibration``);
+    used where the team has a camera (``vision.velocities = "estimated"``)."""
+
+    window_frames: int = num(0, 0, 120)  # frames between the two pictures of a fit; 0: off
+    memory_s: float = num(30.0, 0.1, 1e6)  # the fit forgets with this time constant
+    prior: float = num(0.05, 0.001, 1.0)  # ε = 0 ± this before any motion is seen
+    reject: float = num(0.15, 0.01, 0.5)  # |ε| bound: motion further off is left out
+
+
+@dataclass(frozen=True)
 class RadioConfig:
     """The link from a team's computer to its robots."""
 
@@ -217,6 +228,7 @@ class PresetConfig:
     name: str = "ideal"
     vision: VisionConfig = field(default_factory=VisionConfig)
     estimator: EstimatorConfig = field(default_factory=EstimatorConfig)
+    calibration: CalibrationConfig = field(default_factory=CalibrationConfig)
     radio: RadioConfig = field(default_factory=RadioConfig)
     drive: DriveConfig = field(default_factory=DriveConfig)
     spread: SpreadConfig = field(default_factory=SpreadConfig)

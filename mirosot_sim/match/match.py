@@ -6,8 +6,9 @@ motors → pymunk → the referee judges the new state.
 
 Under a preset other than ``ideal`` the state reaches each team through its own camera
 (``mirosot_sim.vision``: delayed, noisy, with missed detections, no velocities) and its
-estimator (``mirosot_sim.team.perception``), and the set-points reach the robots through
-the radio's delay line (``radio.py``).
+estimator (``mirosot_sim.team.perception``), each team corrects its set-points for its
+robots' wheels as it has measured them (``mirosot_sim.team.calibration``), and the
+set-points reach the robots through the radio's delay line (``radio.py``).
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ from mirosot_sim.physics import World
 from mirosot_sim.referee import Referee
 from mirosot_sim.state import TEAMS, GameState, WorldState
 from mirosot_sim.team import Role, Team, drive, plan_teams
+from mirosot_sim.team.calibration import WheelCalibration
 from mirosot_sim.team.perception import DriveModel, Perception
 from mirosot_sim.team.striking import strike_config
 from mirosot_sim.team.team import planner_names
@@ -96,7 +98,7 @@ class Match:
         ideal preset keeps today's exact, undelayed view through :meth:`_observe`)."""
         world, preset = self.world, self.world.league.preset
         vision, n = preset.vision, world.n_robots
-        self._camera = self._perception = self._radio = None
+        self._camera = self._perception = self._radio = self._calibration = None
         self._view: tuple[np.ndarray, np.ndarray] | None = None
         self._view_frame = -1
         if vision.velocities == "estimated":
@@ -117,6 +119,13 @@ class Match:
             self._perception = Perception(
                 preset.estimator, n, world.control_dt, vision.latency_frames, len(TEAMS), own, model
             )
+            if preset.calibration.window_frames:  # each team calibrates its own robots
+                self._calibration = WheelCalibration(
+                    preset.calibration, n, world.control_dt, vision.latency_frames, model,
+                    np.r_[np.zeros(nb, np.int64), np.ones(n - nb, np.int64)],
+                    (self.noise_xy, self.noise_th), spec.max_wheel_speed, world.pitch, spec.size,
+                    world.ball_radius,
+                )  # fmt: skip
         if preset.radio.delay_frames:
             self._radio = Radio(n, preset.radio.delay_frames)
 
@@ -182,6 +191,8 @@ class Match:
         if self._camera is not None:
             self._camera.reset(self._camera_rng())
             self._perception.reset()
+        if self._calibration is not None:
+            self._calibration.reset()  # the world's reset drew new robots
         if self._radio is not None:
             self._radio.reset()
         self._view, self._view_frame = None, -1
@@ -273,6 +284,8 @@ class Match:
             s = world.state()
             poses, seen = self._camera.capture(s.all_robots(), s.ball)
             self._view = self._perception.update(poses, seen)
+            if self._calibration is not None:
+                self._calibration.observe(poses, seen)
             self._view_frame = world.frame
         return self._view
 
@@ -343,6 +356,14 @@ class Match:
                 setpoints[o + idx] = vals
         if self._perception is not None:  # each team remembers what it sent
             self._perception.sent(setpoints)
+        if self._calibration is not None:  # what each wheel needs to run as meant
+            raw = None
+            if over is not None and over.wheels:
+                raw = np.zeros(n_all, dtype=bool)  # an outside agent's wheels go as given
+                for t, o in (("blue", 0), ("yellow", nb)):
+                    if t in over.wheels:
+                        raw[o + over.wheels[t][0]] = True
+            setpoints = self._calibration.send(setpoints, raw)
         if self._radio is not None:  # on their way: these act delay_frames from now
             setpoints = self._radio.send(setpoints)
         world._set_commands(setpoints)  # (N, 2) float64, made here

@@ -34,6 +34,7 @@ from mirosot_sim.scenarios.metrics import Tracker, TrialMetrics
 from mirosot_sim.scenarios.strike import StrikeScene, StrikeSuite
 from mirosot_sim.scenarios.wander import Wanderers
 from mirosot_sim.state import WorldState
+from mirosot_sim.team.calibration import WheelCalibration
 from mirosot_sim.team.perception import DriveModel, Perception
 from mirosot_sim.team.striking import FIELD_MARGIN, contesting, strike_config
 from mirosot_sim.vision import Camera
@@ -125,9 +126,10 @@ class StrikeRunner:
         return self._worlds[others]
 
     def _senses(self, world: World, seed: int):
-        """The striker's camera and estimator (or None: exact states) and its radio."""
+        """The striker's camera, estimator and wheel calibration (or None: exact states)
+        and its radio."""
         pre, lg = self.league.preset, self.league
-        cam = est = None
+        cam = est = cal = None
         if self._estimated:
             rng = np.random.default_rng([seed, 0xC4])
             noise = (lg.match.vision_noise_mm / 1000.0, math.radians(lg.match.vision_noise_deg))
@@ -146,8 +148,16 @@ class StrikeRunner:
                 pre.estimator, world.n_robots, world.control_dt, pre.vision.latency_frames, 1,
                 own, model,
             )  # fmt: skip
+            if pre.calibration.window_frames:
+                view = np.full(world.n_robots, -1)
+                view[0] = 0  # the striker's team calibrates the striker
+                cal = WheelCalibration(
+                    pre.calibration, world.n_robots, world.control_dt,
+                    pre.vision.latency_frames, model, view, noise, spec.max_wheel_speed,
+                    world.pitch, spec.size, world.ball_radius,
+                )  # fmt: skip
         radio = Radio(1, self._delay) if self._delay else None
-        return cam, est, radio
+        return cam, est, cal, radio
 
     def run(self, scene: StrikeScene) -> StrikeResult:
         """Play one scene: the strike's outcome."""
@@ -185,13 +195,15 @@ class StrikeRunner:
         episodes = EpisodeCounter()
         outcome, angle, t_touch = "timeout", math.nan, math.nan
         pitch = world.pitch
-        cam, est, radio = self._senses(world, scene.seed)
+        cam, est, cal, radio = self._senses(world, scene.seed)
         for frame in range(frames):
             s = world.state()
             seen, ball = s.all_robots(), s.ball
             if cam is not None:  # what the striker's software sees
                 poses, found = cam.capture(seen, ball)
                 views, balls = est.update(poses, found)
+                if cal is not None:
+                    cal.observe(poses, found)
                 seen, ball = views[0], balls[0]
             r = seen[0]
             start = (r[0], r[1], r[2], r[3] * math.cos(r[2]) + r[4] * math.sin(r[2]))
@@ -218,6 +230,8 @@ class StrikeRunner:
                     sent = np.zeros((world.n_robots, 2))
                     sent[0] = left, right
                     est.sent(sent)
+                    if cal is not None:
+                        left, right = cal.send(sent)[0]
                 if radio is not None:  # on its way: it acts delay frames from now
                     left, right = radio.send(np.array([[left, right]]))[0]
                 world.set_wheel_speeds("blue", 0, left, right)

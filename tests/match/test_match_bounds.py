@@ -3,7 +3,11 @@
 Three full matches (2 x 5 min, middle league, bezier_like against bezier). The bounds are
 set from five other seeded matches measured with ``scripts/bench_match.py --seeds
 1,2,3,4,5`` (README, Benchmarks), with room for the spread between seeds; each is per
-10 minutes of play, so the tests read the same as the benchmark's table.
+10 minutes of play, so the tests read the same as the benchmark's table. The same bounds
+hold under the ``real`` preset (measured on these seeds: no penalty kick or separation,
+159 own-team and 327 opponent contacts per 10 minutes, at most 0.9 s in a row in the own
+goal area; ``bench_match.py --preset real``, seeds 1-5: 0.6 penalty kicks, 0.4
+separations, 140 and 323 contacts).
 """
 
 from __future__ import annotations
@@ -27,11 +31,16 @@ class Full:
     dt: float
 
 
-@pytest.fixture(scope="module")
-def full_matches() -> list[Full]:
+@pytest.fixture(scope="module", params=["ideal", "real"])
+def full_matches(request) -> list[Full]:
+    """The three matches under each preset: under ``real`` every team sees through its
+    camera and estimator, drives over the radio's delay, calibrates its robots and plays
+    robots that differ, and the same bounds hold."""
     out = []
     for seed in SEEDS:
-        m = Match.from_config("middle", blue="bezier_like", yellow="bezier", seed=seed)
+        m = Match.from_config(
+            "middle", blue="bezier_like", yellow="bezier", seed=seed, preset=request.param
+        )
         w, ref = m.world, m.referee
         p = w.pitch
         nb = w.team_sizes["blue"]

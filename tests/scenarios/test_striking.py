@@ -136,12 +136,14 @@ def test_the_bezier_planner_beats_the_univector_baseline_on_the_same_scenes(stri
 
 def test_on_the_strike_suite_under_real_the_bezier_planner_still_hits_where_it_aims():
     """The suite's bounds under the real preset (camera, estimator, radio, torque-limited
-    motors, robots of their own), on half the scenes to keep the time down."""
+    motors, robots of their own that the striker calibrates as it drives), on half the
+    scenes to keep the time down. Measured on these 60: 54 within 30° (52 without the
+    calibration), 0.05 contacts a trial; the bound leaves about two standard errors."""
     runner = StrikeRunner("bezier_like", league=LEAGUE, preset="real")
     results = [runner.run(s) for f in ("open", "wall") for s in strike_scenes(SUITE // 2, f)]
     valid = [r for r in results if r.outcome != "void"]
     p, lo, hi = wilson(sum(r.success(30) for r in valid), len(valid))
-    assert p >= 0.75, p
+    assert p >= 0.80, p
     assert sum(r.contacts for r in valid) / len(valid) <= 0.15
 
 
