@@ -10,7 +10,8 @@ time per replan and the count of each failure.
 
     python scripts/bench_strike.py [--planners bezier_like,univector:margin=0.0]
                                    [--trials 200] [--families open,wall] [--workers 2]
-                                   [--preset ideal|real] [--breakdown] [--failures F.csv]
+                                   [--preset ideal|real] [--cold] [--breakdown]
+                                   [--failures F.csv]
 
 ``--planners``: names, or configurations as the tournament takes them (NAME:KEY=VALUE,
 each its own row); an unknown planner or parameter exits 2 before any trial runs.
@@ -21,7 +22,9 @@ end wall or in a corner; how many other robots), to see where a planner loses.
 outcome, angle), to replay one by its seed.
 
 ``--preset real``: the striker sees through its camera and estimator and drives through
-the radio's delay and the torque-limited motors of a robot of its own (README: presets).
+the radio's delay and the torque-limited motors of a robot of its own (README: presets),
+which the team has calibrated as a match would have by then (3 s of the calibration
+drive before the trial); ``--cold`` starts the calibration at the trial's first frame.
 """
 
 from __future__ import annotations
@@ -46,15 +49,15 @@ from mirosot_sim.scenarios.stats import mean_ci, wilson  # noqa: E402
 from mirosot_sim.scenarios.strike import WALL_KINDS  # noqa: E402
 from planners import accel, list_planners  # noqa: E402
 
-_RUNNERS: dict[tuple[str, str], StrikeRunner] = {}
+_RUNNERS: dict[tuple[str, str, bool], StrikeRunner] = {}
 
 
 def _run(job):
-    spec, family, seed, preset = job
-    runner = _RUNNERS.get((spec.label, preset))
+    spec, family, seed, preset, warm = job
+    runner = _RUNNERS.get((spec.label, preset, warm))
     if runner is None:
-        runner = StrikeRunner(spec.name, spec.kwargs, preset=preset)
-        _RUNNERS[(spec.label, preset)] = runner
+        runner = StrikeRunner(spec.name, spec.kwargs, preset=preset, warm=warm)
+        _RUNNERS[(spec.label, preset, warm)] = runner
     scene = strike_scenes(1, family, first_seed=seed)[0]
     # a result is named by its configuration: two of one planner are two rows
     return dataclasses.replace(runner.run(scene), planner=spec.label), _kind(scene)
@@ -87,6 +90,12 @@ def main() -> None:
     ap.add_argument("--first-seed", type=int, default=0)
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--preset", default="ideal", help="ideal (default) or real, or a TOML path")
+    ap.add_argument(
+        "--cold",
+        action="store_true",
+        help="under a preset that calibrates the robots: start each trial's fit from nothing "
+        "(default: the robot is first calibrated as in a match, 3 s of the calibration drive)",
+    )
     ap.add_argument("--breakdown", action="store_true", help="ok@30° per kind of scene")
     ap.add_argument("--failures", help="write the trials that failed at 30° to this CSV")
     args = ap.parse_args()
@@ -97,7 +106,7 @@ def main() -> None:
     names = [spec.label for spec in specs]
     families = [f.strip() for f in args.families.split(",") if f.strip()]
     jobs = [
-        (n, f, s, args.preset)
+        (n, f, s, args.preset, not args.cold)
         for n in specs
         for f in families
         for s in range(args.first_seed, args.first_seed + args.trials)

@@ -56,7 +56,7 @@ def test_benchmarks_run(tmp_path):
     assert "not-clear paths" in out and "separations" in out
     out = run(
         str(SCRIPTS / "bench_strike.py"), "--trials", "2", "--families", "open",
-        "--planners", "bezier", "--workers", "1", "--preset", "real",
+        "--planners", "bezier", "--workers", "1", "--preset", "real", "--cold",
     )  # fmt: skip
     assert "preset: real" in out and "ok@15°" in out
     out = run(

@@ -34,7 +34,7 @@ from mirosot_sim.scenarios.metrics import Tracker, TrialMetrics
 from mirosot_sim.scenarios.strike import StrikeScene, StrikeSuite
 from mirosot_sim.scenarios.wander import Wanderers
 from mirosot_sim.state import WorldState
-from mirosot_sim.team.calibration import WheelCalibration
+from mirosot_sim.team.calibration import WheelCalibration, calibration_drive
 from mirosot_sim.team.perception import DriveModel, Perception
 from mirosot_sim.team.striking import FIELD_MARGIN, contesting, strike_config
 from mirosot_sim.vision import Camera
@@ -45,6 +45,7 @@ OUTCOMES = ("hit", "off_angle", "timeout", "stalled", "void")
 STALL_SECONDS = 1.5  # no progress for this long (m below) while not at the ball: stalled
 STALL_MOVE = 0.03
 LEAVE_SECONDS = 0.3  # the ball's direction is read when it leaves the face, or after this
+WARM_UP_SECONDS = 3.0  # of a calibration drive before a trial, under a preset that calibrates
 
 
 @dataclass(frozen=True)
@@ -72,7 +73,15 @@ class StrikeResult:
 
 
 class StrikeRunner:
-    """Plays strike scenes for one planner (a registry name and its parameters)."""
+    """Plays strike scenes for one planner (a registry name and its parameters).
+
+    Under a preset whose teams calibrate their robots' wheels (``[calibration]``), each
+    trial's robot (its own spread, drawn from the scene's seed) is first calibrated as a
+    match calibrates it by the time it strikes: ``WARM_UP_SECONDS`` of the calibration
+    drive in the middle of the pitch, the others and the ball out of the way, through
+    its camera and the team's fit; ``warm=False`` starts the fit from nothing at the
+    trial's first frame instead (a robot calibrated only as it drives to the ball).
+    """
 
     def __init__(
         self,
@@ -82,8 +91,10 @@ class StrikeRunner:
         suite: StrikeSuite | None = None,
         strike: StrikeConfig | None = None,
         preset: str | None = None,
+        warm: bool = True,
     ) -> None:
         self.league = league if isinstance(league, LeagueConfig) else load_league(league)
+        self.warm = warm
         if preset is not None:
             self.league = with_preset(self.league, preset)
         self.preset = self.league.preset.name
@@ -159,6 +170,28 @@ class StrikeRunner:
         radio = Radio(1, self._delay) if self._delay else None
         return cam, est, cal, radio
 
+    def _warm_up(self, world: World, cal: WheelCalibration, scene: StrikeScene) -> None:
+        """Calibrate the striker by the calibration drive from (-0.5, 0), the others
+        along the far touch line and the ball in a far corner (fit kept, motion dropped)."""
+        pre, lg = self.league.preset, self.league
+        world.place_ball(0.9, -0.75)
+        world.place_robot("blue", 0, -0.5, 0.0, 0.0)
+        for i in range(len(scene.others)):
+            world.place_robot("yellow", i, -0.6 + 0.3 * i, 0.8, 0.0)
+        noise = (lg.match.vision_noise_mm / 1000.0, math.radians(lg.match.vision_noise_deg))
+        rng = np.random.default_rng([scene.seed, 0xCA])  # not the trial's camera stream
+        cam = Camera(world.n_robots, pre.vision, *noise, rng, views=1)
+        radio = Radio(1, self._delay)
+        meant = np.zeros((world.n_robots, 2))
+        for _ in range(int(round(WARM_UP_SECONDS / world.control_dt))):
+            s = world.state()
+            cal.observe(*cam.capture(s.all_robots(), s.ball))
+            meant[0] = calibration_drive(s.t)
+            out = radio.send(cal.send(meant)[:1])[0]
+            world.set_wheel_speeds("blue", 0, out[0], out[1])
+            world.step(1)
+        cal.restart()
+
     def run(self, scene: StrikeScene) -> StrikeResult:
         """Play one scene: the strike's outcome."""
         return self.measure(scene)[0]
@@ -171,12 +204,8 @@ class StrikeRunner:
         if given, sees every frame's state after the step and the path the striker drove
         (None once it has touched the ball)."""
         world = self._world(len(scene.others))
-        world.reset(seed=scene.seed)  # the robots' spread, where the preset has one
-        world.place_ball(*scene.ball)
-        x, y, th, v = scene.robot
-        world.place_robot("blue", 0, x, y, th, speed=v)
-        for i, (ox, oy, oth) in enumerate(scene.others):
-            world.place_robot("yellow", i, ox, oy, oth)
+        _set_scene(world, scene)
+        x, y = scene.robot[:2]
         others = Wanderers(
             scene.wander,
             scene.seed,
@@ -196,6 +225,9 @@ class StrikeRunner:
         outcome, angle, t_touch = "timeout", math.nan, math.nan
         pitch = world.pitch
         cam, est, cal, radio = self._senses(world, scene.seed)
+        if cal is not None and self.warm:
+            self._warm_up(world, cal, scene)
+            _set_scene(world, scene)  # the same robots, the scene's start, bit for bit
         for frame in range(frames):
             s = world.state()
             seen, ball = s.all_robots(), s.ball
@@ -289,6 +321,17 @@ class StrikeRunner:
             replans=replans,
         )
         return result, tracker.finish(), heading_err
+
+
+def _set_scene(world: World, scene: StrikeScene) -> None:
+    """The scene's start: the world reset by its seed (the robots' spread, where the
+    preset has one), the ball and the robots placed."""
+    world.reset(seed=scene.seed)
+    world.place_ball(*scene.ball)
+    x, y, th, v = scene.robot
+    world.place_robot("blue", 0, x, y, th, speed=v)
+    for i, (ox, oy, oth) in enumerate(scene.others):
+        world.place_robot("yellow", i, ox, oy, oth)
 
 
 def face_error(heading: float, direction: float) -> float:

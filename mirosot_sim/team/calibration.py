@@ -124,11 +124,17 @@ class WheelCalibration:
         self.error = np.zeros((self.n, 2))  # ε̂ [left, right]
         self.used = np.zeros(self.n, dtype=np.int64)  # windows fitted, per robot
         self.rejected = np.zeros(self.n, dtype=np.int64)
+        self._wheels = np.zeros((self.n, 2))
+        self.restart()
+
+    def restart(self) -> None:
+        """Forget the motion in flight and keep the fit: the robots were put down elsewhere
+        and the camera restarted (the same robots)."""
         self.frames = 0
         self._pics[...] = 0.0
         self._seen[...] = False
         self._ring[...] = 0.0
-        self._wheels = np.zeros((self.n, 2))
+        self._wheels[...] = 0.0
 
     @property
     def factors(self) -> np.ndarray:
@@ -176,6 +182,12 @@ class WheelCalibration:
         else:
             advance(*args)
         return out
+
+
+def calibration_drive(t: float) -> tuple[float, float]:
+    """[left, right] set-points (rad/s) of a drive that calibrates a robot, at ``t`` s:
+    half a second curving one way, half the other, about 0.85 m/s, as a robot plays."""
+    return (30.0, 40.0) if t % 1.0 < 0.5 else (40.0, 26.0)
 
 
 def fit(

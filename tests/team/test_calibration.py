@@ -16,7 +16,8 @@ from mirosot_sim.match import Match
 from mirosot_sim.match.commands import WheelCommand
 from mirosot_sim.match.radio import Radio
 from mirosot_sim.physics import World
-from mirosot_sim.team.calibration import WheelCalibration
+from mirosot_sim.scenarios import StrikeRunner, strike_scenes
+from mirosot_sim.team.calibration import WheelCalibration, calibration_drive
 from mirosot_sim.team.perception import DriveModel
 from mirosot_sim.vision import Camera
 from planners import accel
@@ -66,17 +67,12 @@ class Rig:
             w.step(1)
 
 
-def _arcs(t: float) -> tuple[float, float]:
-    """Half a second curving one way, half the other (a robot about the pitch)."""
-    return (30.0, 40.0) if t % 1.0 < 0.5 else (40.0, 26.0)
-
-
-def test_a_robot_driving_arcs_learns_each_wheel_within_1_percent_in_3_s():
+def test_a_robot_drivingcalibration_drive_learns_each_wheel_within_1_percent_in_3_s():
     truth, est = [], []
     for seed in SEEDS:
         rig = Rig(seed)
         rig.world.place_robot("blue", 0, -0.4, 0.0, 0.0)
-        rig.drive(_arcs, 3.0)
+        rig.drive(calibration_drive, 3.0)
         truth.append(_truth(rig.world)[0])
         est.append(rig.cal.factors[0])
     truth, est = np.array(truth), np.array(est)
@@ -95,7 +91,7 @@ def test_a_calibrated_robot_told_to_drive_straight_does():
         for seed in SEEDS:
             rig = Rig(seed, calibrate)
             rig.world.place_robot("blue", 0, -0.6, 0.0, 0.0)
-            rig.drive(_arcs, 3.0)
+            rig.drive(calibration_drive, 3.0)
             s = rig.world.state().robots["blue"][0]
             rig.world.place_robot("blue", 0, -0.9, 0.0, 0.0)  # room for 1.5 m
             rig.drive(lambda t: (40.0, 40.0), 1.0)
@@ -117,7 +113,7 @@ def test_pushing_against_a_wall_or_a_robot_does_not_pull_the_fit_off(seed):
     w = rig.world
     w.place_robot("blue", 0, 0.2, 0.0, 0.0)
     truth = _truth(w)[0]
-    rig.drive(_arcs, 3.0)
+    rig.drive(calibration_drive, 3.0)
     assert np.abs(rig.cal.factors[0] - truth).max() <= 0.01
     w.place_robot("blue", 0, 0.9, 0.3, 0.0)
     rig.drive(lambda t: (40.0, 40.0), 2.0)
@@ -134,7 +130,7 @@ def test_the_compiled_calibration_is_the_reference():
         with accel.forced(on):
             rig = Rig(3)
             rig.world.place_robot("blue", 0, -0.4, 0.0, 0.0)
-            rig.drive(_arcs, 2.0)
+            rig.drive(calibration_drive, 2.0)
             factors.append((rig.cal.factors.copy(), rig.cal.used.copy(), rig.cal.rejected.copy()))
     np.testing.assert_allclose(factors[0][0], factors[1][0], rtol=0, atol=1e-12)
     assert (factors[0][1] == factors[1][1]).all() and (factors[0][2] == factors[1][2]).all()
@@ -172,3 +168,17 @@ def test_window_frames_0_turns_the_calibration_off():
     m = Match.from_config("middle", seed=1, preset=pre)
     assert m._calibration is None
     m.run(seconds=1.0)  # and plays
+
+
+def test_a_strike_trials_robot_is_calibrated_before_the_trial_as_in_a_match():
+    """StrikeRunner under real: the trial's own robot (its spread drawn from the scene's
+    seed) has driven the calibration drive clear of the others and the ball first."""
+    runner = StrikeRunner("bezier_like", league="middle", preset="real")
+    for scene in strike_scenes(6, "open"):
+        world = runner._world(len(scene.others))
+        world.reset(seed=scene.seed)
+        cal = runner._senses(world, scene.seed)[2]
+        runner._warm_up(world, cal, scene)
+        err = np.abs(cal.factors[0] - _truth(world)[0]).max()
+        assert err <= 0.01, (scene.seed, cal.factors[0], _truth(world)[0])
+        assert cal.frames == 0  # the motion in flight is dropped, the fit kept
