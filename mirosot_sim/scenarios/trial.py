@@ -117,6 +117,8 @@ class StrikeRunner:
             + (delay * world.control_dt if pre.vision.velocities == "exact" else 0.0),
         )
         self._estimated = pre.vision.velocities == "estimated"
+        m = self.league.match  # the camera's noise (m, rad)
+        self._noise = (m.vision_noise_mm / 1000.0, math.radians(m.vision_noise_deg))
         self._delay = delay
         self.suite = suite or StrikeSuite()
         self.strike = strike or strike_config(self.league)
@@ -139,12 +141,11 @@ class StrikeRunner:
     def _senses(self, world: World, seed: int):
         """The striker's camera, estimator and wheel calibration (or None: exact states)
         and its radio."""
-        pre, lg = self.league.preset, self.league
+        pre = self.league.preset
         cam = est = cal = None
         if self._estimated:
-            rng = np.random.default_rng([seed, 0xC4])
-            noise = (lg.match.vision_noise_mm / 1000.0, math.radians(lg.match.vision_noise_deg))
-            cam = Camera(world.n_robots, pre.vision, *noise, rng, views=1)
+            noise = self._noise
+            cam = self._camera(world, np.random.default_rng([seed, 0xC4]))
             own = np.zeros((1, world.n_robots), dtype=bool)
             own[0, 0] = True  # the striker's software knows the striker's commands
             spec = world.robot
@@ -170,17 +171,18 @@ class StrikeRunner:
         radio = Radio(1, self._delay) if self._delay else None
         return cam, est, cal, radio
 
+    def _camera(self, world: World, rng: np.random.Generator) -> Camera:
+        """The striker's team's camera on ``world``, its noise drawn from ``rng``."""
+        return Camera(world.n_robots, self.league.preset.vision, *self._noise, rng, views=1)
+
     def _warm_up(self, world: World, cal: WheelCalibration, scene: StrikeScene) -> None:
         """Calibrate the striker by the calibration drive from (-0.5, 0), the others
         along the far touch line and the ball in a far corner (fit kept, motion dropped)."""
-        pre, lg = self.league.preset, self.league
         world.place_ball(0.9, -0.75)
         world.place_robot("blue", 0, -0.5, 0.0, 0.0)
         for i in range(len(scene.others)):
             world.place_robot("yellow", i, -0.6 + 0.3 * i, 0.8, 0.0)
-        noise = (lg.match.vision_noise_mm / 1000.0, math.radians(lg.match.vision_noise_deg))
-        rng = np.random.default_rng([scene.seed, 0xCA])  # not the trial's camera stream
-        cam = Camera(world.n_robots, pre.vision, *noise, rng, views=1)
+        cam = self._camera(world, np.random.default_rng([scene.seed, 0xCA]))  # its own stream
         radio = Radio(1, self._delay)
         meant = np.zeros((world.n_robots, 2))
         for _ in range(int(round(WARM_UP_SECONDS / world.control_dt))):

@@ -114,6 +114,7 @@ class WheelCalibration:
         self._pics = np.zeros((w + 1, n_robots, 3))
         self._seen = np.zeros((w + 1, n_robots), dtype=bool)  # seen and touching nothing
         self._ring = np.zeros((latency_frames + self.delay + w + 2, n_robots, 2))
+        self._none_raw = np.zeros(n_robots, dtype=bool)
         self.compiled = accel.enabled()
         self.reset()
 
@@ -169,7 +170,7 @@ class WheelCalibration:
         motors run on what is sent, acting the radio's delay later, so the fit sees the
         wheels' whole factor, not what is left of it after the correction."""
         out = np.empty((self.n, 2))
-        raw = np.zeros(self.n, dtype=bool) if raw is None else raw
+        raw = self._none_raw if raw is None else raw
         at = (self.frames - 1 + self.delay) % len(self._ring)
         args = (
             np.asarray(intended, dtype=float), raw, self.error, self._wheels, self._ring, at,
