@@ -12,6 +12,8 @@ separations, 140 and 323 contacts).
 
 from __future__ import annotations
 
+import multiprocessing as mp
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,35 +33,49 @@ class Full:
     dt: float
 
 
-@pytest.fixture(scope="module", params=["ideal", "real"])
-def full_matches(request) -> list[Full]:
-    """The three matches under each preset: under ``real`` every team sees through its
+PRESETS = ("ideal", "real")
+
+
+def _play(job: tuple[str, int]) -> Full:
+    """One full match, with each step's field robots inside their own goal area."""
+    preset, seed = job
+    m = Match.from_config("middle", blue="bezier_like", yellow="bezier", seed=seed, preset=preset)
+    w, ref = m.world, m.referee
+    p = w.pitch
+    nb = w.team_sizes["blue"]
+    inside = []
+    while not ref.finished:
+        m.step()
+        xy = w.state().all_robots()[:, :2]
+        own = np.r_[np.full(nb, ref.sides["blue"]), np.full(len(xy) - nb, ref.sides["yellow"])]
+        keeper = np.zeros(len(xy), dtype=bool)
+        for k, t in enumerate(TEAMS):
+            roles = m.teams[t].last.roles
+            base = 0 if k == 0 else nb
+            for i, r in enumerate(roles):
+                keeper[base + i] = r == Role.GOALKEEPER
+        deep = own * xy[:, 0] > p.half_length - p.goal_area_depth
+        wide = np.abs(xy[:, 1]) < p.goal_area_half_width
+        inside.append(deep & wide & (own * xy[:, 0] < p.half_length) & ~keeper)
+    return Full(m.result(), np.array(inside), w.control_dt)
+
+
+@pytest.fixture(scope="module")
+def played() -> dict[str, list[Full]]:
+    """The three matches under each preset, two at a time (each depends on its preset and
+    seed alone, so the workers' order changes nothing)."""
+    jobs = [(preset, seed) for preset in PRESETS for seed in SEEDS]
+    with ProcessPoolExecutor(max_workers=2, mp_context=mp.get_context("fork")) as pool:
+        done = list(pool.map(_play, jobs))
+    return {preset: done[k * len(SEEDS) : (k + 1) * len(SEEDS)] for k, preset in enumerate(PRESETS)}
+
+
+@pytest.fixture(params=PRESETS)
+def full_matches(request, played) -> list[Full]:
+    """The three matches under one preset: under ``real`` every team sees through its
     camera and estimator, drives over the radio's delay, calibrates its robots and plays
     robots that differ, and the same bounds hold."""
-    out = []
-    for seed in SEEDS:
-        m = Match.from_config(
-            "middle", blue="bezier_like", yellow="bezier", seed=seed, preset=request.param
-        )
-        w, ref = m.world, m.referee
-        p = w.pitch
-        nb = w.team_sizes["blue"]
-        inside = []
-        while not ref.finished:
-            m.step()
-            xy = w.state().all_robots()[:, :2]
-            own = np.r_[np.full(nb, ref.sides["blue"]), np.full(len(xy) - nb, ref.sides["yellow"])]
-            keeper = np.zeros(len(xy), dtype=bool)
-            for k, t in enumerate(TEAMS):
-                roles = m.teams[t].last.roles
-                base = 0 if k == 0 else nb
-                for i, r in enumerate(roles):
-                    keeper[base + i] = r == Role.GOALKEEPER
-            deep = own * xy[:, 0] > p.half_length - p.goal_area_depth
-            wide = np.abs(xy[:, 1]) < p.goal_area_half_width
-            inside.append(deep & wide & (own * xy[:, 0] < p.half_length) & ~keeper)
-        out.append(Full(m.result(), np.array(inside), w.control_dt))
-    return out
+    return played[request.param]
 
 
 def per_10(full: list[Full], key: str) -> float:

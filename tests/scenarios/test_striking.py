@@ -7,6 +7,8 @@ frame) in the pymunk world through the project's controller.
 from __future__ import annotations
 
 import math
+import multiprocessing as mp
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 
 import numpy as np
@@ -107,13 +109,26 @@ def test_a_robot_sets_off_at_once_and_never_turns_back_on_the_way(name):
 SUITE = 60  # scenes per family here; scripts/bench_strike.py runs the full suite
 
 
+_RUNNERS: dict[str, StrikeRunner] = {}
+
+
+def _strike(job: tuple[str, str, int]):
+    """One suite scene's trial (a worker keeps one runner per planner)."""
+    name, family, seed = job
+    if name not in _RUNNERS:
+        _RUNNERS[name] = StrikeRunner(name, league=LEAGUE)
+    return _RUNNERS[name].run(strike_scenes(1, family, first_seed=seed)[0])
+
+
 @pytest.fixture(scope="module")
 def strikes():
-    out = {}
-    for name in ("bezier_like", "univector"):
-        runner = StrikeRunner(name, league=LEAGUE)
-        out[name] = [runner.run(s) for f in ("open", "wall") for s in strike_scenes(SUITE, f)]
-    return out
+    """Both planners on the suite's scenes, two trials at a time (each trial depends on its
+    scene alone)."""
+    names = ("bezier_like", "univector")
+    jobs = [(n, f, s) for n in names for f in ("open", "wall") for s in range(SUITE)]
+    with ProcessPoolExecutor(max_workers=2, mp_context=mp.get_context("fork")) as pool:
+        done = list(pool.map(_strike, jobs, chunksize=10))
+    return {n: done[k * 2 * SUITE : (k + 1) * 2 * SUITE] for k, n in enumerate(names)}
 
 
 def test_on_the_strike_suite_the_bezier_planner_hits_where_it_aims(strikes):
