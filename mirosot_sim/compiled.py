@@ -5,8 +5,10 @@ the package; it imports numba to ask (the kernels it answers for import it anywa
 
 from __future__ import annotations
 
+import importlib
 import os
 from functools import cache
+from types import ModuleType
 
 
 @cache
@@ -19,3 +21,10 @@ def available() -> bool:
     except ImportError:
         return False
     return True
+
+
+@cache
+def kernels(name: str) -> ModuleType:
+    """The compiled kernels' module ``name``, imported on its first use (numba is loaded
+    only then): in a frame's hot path a cached call costs less than an import statement."""
+    return importlib.import_module(name)

@@ -117,3 +117,18 @@ def snapshot(snap, ball_cols, robot_cols, n, ball, robots):
         for c in range(6):
             robots[i, c] = snap[1 + i, robot_cols[c]]
         robots[i, 2] = math.pi - (math.pi - robots[i, 2]) % two_pi
+
+
+@_jit
+def clip_commands(speeds, top, out):
+    """``out`` (n, 2) = ``speeds`` clipped to ±``top`` rad/s; False (``out`` untouched) if
+    any set-point is not finite."""
+    n = speeds.shape[0]
+    for i in range(n):
+        for w in range(2):
+            if not math.isfinite(speeds[i, w]):
+                return False
+    for i in range(n):
+        for w in range(2):
+            out[i, w] = min(max(speeds[i, w], -top), top)
+    return True

@@ -420,10 +420,16 @@ class World:
     def _set_commands(self, speeds: np.ndarray) -> None:
         """:meth:`set_all_wheel_speeds` for a caller whose set-points are an (N, 2) float64
         array (a match's): only the finite check (which raises as it does there)."""
-        if not math.isfinite(float(speeds.sum())):
-            self.set_all_wheel_speeds(speeds)  # raises, naming the robot
         m = self.robot.max_wheel_speed
-        np.clip(speeds, -m, m, out=self._cmd)
+        if self.compiled:
+            from . import kernels
+
+            if not kernels.clip_commands(speeds, m, self._cmd):
+                self.set_all_wheel_speeds(speeds)  # raises, naming the robot
+        else:
+            if not math.isfinite(float(speeds.sum())):
+                self.set_all_wheel_speeds(speeds)  # raises, naming the robot
+            np.clip(speeds, -m, m, out=self._cmd)
         self._state = None
 
     def set_all_wheel_speeds(self, speeds: np.ndarray) -> None:

@@ -34,6 +34,7 @@ import math
 
 import numpy as np
 
+from mirosot_sim.compiled import kernels
 from mirosot_sim.config import CalibrationConfig
 from mirosot_sim.pitch import Pitch
 from mirosot_sim.team.perception import DriveModel
@@ -157,7 +158,7 @@ class WheelCalibration:
             self.info, self.vec, self.error, self.used, self.rejected, self._params,
         )  # fmt: skip
         if self.compiled:
-            from mirosot_sim.team import calibration_kernel as ck
+            ck = kernels("mirosot_sim.team.calibration_kernel")
 
             ck.fit(*args)
         else:
@@ -177,7 +178,7 @@ class WheelCalibration:
             self._gain, self._limit, out,
         )  # fmt: skip
         if self.compiled:
-            from mirosot_sim.team import calibration_kernel as ck
+            ck = kernels("mirosot_sim.team.calibration_kernel")
 
             ck.advance(*args)
         else:

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mirosot_sim.compiled import kernels
 from mirosot_sim.config import EstimatorConfig
 from planners import accel
 
@@ -91,6 +92,8 @@ class Perception:
         self._robots = np.zeros((views, n_robots, 6))
         self._ball_now = np.zeros((views, 4))
         self.compiled = accel.enabled()
+        self._flags = np.zeros(6, dtype=np.int64)
+        self._flags[3] = model is not None
         self._gains = np.array(
             [self._a[0], self._a[2], self._bv, self._bw, self._ab, self._bb, self.gate, dt]
         )
@@ -122,7 +125,7 @@ class Perception:
         k = self.frames - 1  # the frame just perceived
         at = (k + 1 + self.delay) % len(self._hist)
         if self.compiled:
-            from mirosot_sim.team import perception_kernel as pk
+            pk = kernels("mirosot_sim.team.perception_kernel")
 
             pk.sent(
                 np.asarray(setpoints, dtype=float), self._wheels, self._gain, self._limit,
@@ -202,16 +205,14 @@ class Perception:
         return rob, bn
 
     def _update_compiled(self, poses, seen, now: int, pic: int):
-        from mirosot_sim.team import perception_kernel as pk
+        pk = kernels("mirosot_sim.team.perception_kernel")
 
         h = len(self._hist)
-        ahead = np.arange(pic + 1, now + self.delay + 1) % h
-        flags = np.array(
-            [pic > self._pic, max(pic - 1, 0) % h, pic % h, self.model is not None],
-            dtype=np.int64,
-        )
+        flags = self._flags  # one array refilled: numba's dispatch costs per argument
+        flags[0], flags[1], flags[2] = pic > self._pic, max(pic - 1, 0) % h, pic % h
+        flags[4], flags[5] = pic + 1, now + self.delay - pic
         pk.update(
-            self.pose, self.speed, self.ball, self.live, poses, seen, self._hist, ahead,
+            self.pose, self.speed, self.ball, self.live, poses, seen, self._hist,
             self.own, self._gains, flags, self._robots, self._ball_now,
         )  # fmt: skip
         self._pic = pic

@@ -21,17 +21,19 @@ def _wrap(a):
 
 
 @_jit
-def update(pose, speed, ball, live, poses, seen, hist, ahead, own, gains, flags, out_rob, out_ball):
+def update(pose, speed, ball, live, poses, seen, hist, own, gains, flags, out_rob, out_ball):
     """One frame of every track (see ``Perception.update``): predict to the picture's time
-    (``flags[0]``: a new picture), correct by the detections, predict over ``ahead`` (ring
-    indices of ``hist`` for the frames after the picture's) into ``out_rob`` / ``out_ball``.
+    (``flags[0]``: a new picture), correct by the detections, predict over the frames after
+    the picture's (``flags[5]`` of them, from ``flags[4]``) into ``out_rob`` / ``out_ball``.
     ``gains``: [α xy, α θ, β v / dt, β ω / dt, α ball, β ball / dt, gate, dt]; ``flags``:
-    [new picture, ring index before the picture's, the picture's, own commands fed]
-    (packed: numba's dispatch costs per argument)."""
+    [new picture, ring index before the picture's, the picture's, own commands fed, the
+    first frame after the picture's, how many] (packed: numba's dispatch costs per
+    argument)."""
     a_xy, a_th, bv, bw, ab, bb, gate, dt = (
         gains[0], gains[1], gains[2], gains[3], gains[4], gains[5], gains[6], gains[7]
     )  # fmt: skip
     new_pic, h_prev, h_pic, use_model = flags[0] != 0, flags[1], flags[2], flags[3] != 0
+    first, steps, h = flags[4], flags[5], hist.shape[0]
     views, n = pose.shape[0], pose.shape[1]
     for v in range(views):
         for i in range(n):
@@ -67,11 +69,12 @@ def update(pose, speed, ball, live, poses, seen, hist, ahead, own, gains, flags,
             pose[v, i, 0], pose[v, i, 1], pose[v, i, 2] = x, y, th
             speed[v, i, 0], speed[v, i, 1] = sv, sw
             pv, pw = sv, sw
-            for k in range(ahead.shape[0]):
+            for k in range(steps):
+                j = (first + k) % h
                 nv, nw = sv, sw
                 if fed:
-                    nv += hist[ahead[k], i, 0] - hist[h_pic, i, 0]
-                    nw += hist[ahead[k], i, 1] - hist[h_pic, i, 1]
+                    nv += hist[j, i, 0] - hist[h_pic, i, 0]
+                    nw += hist[j, i, 1] - hist[h_pic, i, 1]
                 mv, mw = 0.5 * (pv + nv), 0.5 * (pw + nw)
                 mid = th + 0.5 * mw * dt
                 x += mv * math.cos(mid) * dt
@@ -98,7 +101,7 @@ def update(pose, speed, ball, live, poses, seen, hist, ahead, own, gains, flags,
                 bvx += bb * rx
                 bvy += bb * ry
         ball[v, 0], ball[v, 1], ball[v, 2], ball[v, 3] = bx, by, bvx, bvy
-        t = ahead.shape[0] * dt
+        t = steps * dt
         out_ball[v, 0], out_ball[v, 1] = bx + bvx * t, by + bvy * t
         out_ball[v, 2], out_ball[v, 3] = bvx, bvy
 

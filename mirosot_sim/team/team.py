@@ -406,10 +406,9 @@ class Team:
                 return plan, np.zeros((0, 2))
             plan_teams([self], [plan])
             return plan, drive(self.controller, [plan], dt)[0]
-        from planners.bezier_kernel import as_batch, batch_buffers
-
         self.game = game
-        fk, planner, (fp, ip, M, N, rows, stacks, values), cfp, top = self._fused
+        fk, planner, (fp, ip, M, N, rows, stacks, values), cfp, top, bk = self._fused
+        as_batch, batch_buffers = bk.as_batch, bk.batch_buffers
         kernel, tp, _ = self._kernel
         idx, poses = self._target_arrays(targets)
         rk = self.roles
@@ -522,8 +521,8 @@ def _compiled_preparation(team: Team) -> tuple:
 
 
 def _compiled_frame(team: Team) -> tuple | None:
-    """(frame_kernel, the planner, its kernel inputs, the controller's vector, top speed)
-    for a team whose robots all use one compiled Bézier-family planner (else None),
+    """(frame_kernel, the planner, its kernel inputs, the controller's vector, top speed,
+    bezier_kernel) for a team whose robots all use one compiled Bézier-family planner (else None),
     the kernel called once so that it is compiled (or loaded from numba's cache)."""
     if len(team._groups) != 1:
         return None
@@ -531,6 +530,7 @@ def _compiled_frame(team: Team) -> tuple | None:
     if not isinstance(planner, BezierPlanner):
         return None
     from mirosot_sim.team import frame_kernel as fk
+    from planners import bezier_kernel as bk
     from planners.bezier_kernel import batch_buffers, planner_inputs
 
     n = team.n
@@ -545,7 +545,7 @@ def _compiled_frame(team: Team) -> tuple | None:
             team._back_to.copy(), -1, _NO_IDX, _NO_POSES, team._faces.copy(), rows, stacks,
             fp, ip, cfp, top, 1 / 60, *batch_buffers(n, M, N), np.empty((n, 2)),
         )  # fmt: skip
-    return fk, planner, inputs, cfp, top
+    return fk, planner, inputs, cfp, top, bk  # bk: no import statement in the frame
 
 
 def plan_teams(teams: Sequence[Team], plans: Sequence[TeamPlan]) -> None:

@@ -6,14 +6,55 @@ noise), each object missed at the preset's dropout rate. A picture reaches the t
 software ``latency_frames`` frames after it was taken (exposure, transfer and image
 processing). The camera measures poses only: velocities are the team's to estimate
 (``mirosot_sim.team.perception``). Several cameras (one per team) are drawn in one call:
-their noise and dropouts are independent.
+their noise and dropouts are independent. The picture is put together compiled (numba)
+where it is available, from the same draws as the numpy lines (a test holds them equal):
+at a frame's sizes a dozen small array calls cost ~25 µs in a match, one call ~3.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from mirosot_sim.compiled import available
 from mirosot_sim.config import VisionConfig
+
+
+def picture_numpy(poses, seen, robots, ball, noise, sigma, draws, rates, noisy, drops):
+    """Fill one picture, (views, n + 1, 3) ``poses`` and (views, n + 1) ``seen``, in place:
+    every view the true robots [x, y, θ] and ball [x, y], plus ``noise`` (standard normals,
+    same shape) × ``sigma`` (n + 1, 3) where ``noisy``; detected where ``draws`` (uniform
+    in [0, 1), shaped as ``seen``) ≥ the object's miss rate, where ``drops``."""
+    poses[:, :-1] = robots[:, :3]
+    poses[:, -1, :2] = ball[:2]
+    poses[:, -1, 2] = 0.0
+    if noisy:
+        poses += noise * sigma
+    if drops:
+        np.greater_equal(draws, rates, out=seen)
+
+
+if available():
+    import numba
+
+    @numba.njit(cache=True, nogil=True, error_model="numpy")
+    def picture(poses, seen, robots, ball, noise, sigma, draws, rates, noisy, drops):
+        """:func:`picture_numpy`, compiled."""
+        views, m = poses.shape[0], poses.shape[1]
+        for v in range(views):
+            for i in range(m):
+                for c in range(3):
+                    if i < m - 1:
+                        x = robots[i, c]
+                    else:
+                        x = ball[c] if c < 2 else 0.0
+                    if noisy:
+                        x += noise[v, i, c] * sigma[i, c]
+                    poses[v, i, c] = x
+                if drops:
+                    seen[v, i] = draws[v, i] >= rates[i]
+
+else:
+    picture = picture_numpy
 
 
 class Camera:
@@ -46,6 +87,9 @@ class Camera:
         slots = self.latency + 1  # a ring of the pictures still on their way
         self._poses = np.zeros((slots, views, n_robots + 1, 3))
         self._seen = np.ones((slots, views, n_robots + 1), dtype=bool)
+        # this frame's draws, drawn into once a frame (the same numbers as fresh arrays)
+        self._noise = np.zeros((views, n_robots + 1, 3))
+        self._draws = np.zeros((views, n_robots + 1))
         self.taken = 0  # pictures taken since the last reset
 
     def reset(self, rng: np.random.Generator) -> None:
@@ -58,13 +102,14 @@ class Camera:
         return the one that reaches the team now (see the class)."""
         slots = self.latency + 1
         at = self.taken % slots
-        poses, seen = self._poses[at], self._seen[at]
-        poses[:, :-1] = robots[:, :3]
-        poses[:, -1, :2] = ball[:2]
         if self._noisy:
-            poses += self.rng.standard_normal(poses.shape) * self._sigma
+            self.rng.standard_normal(out=self._noise)
         if self._drops:
-            np.greater_equal(self.rng.random(seen.shape), self._rates, out=seen)
+            self.rng.random(out=self._draws)
+        picture(
+            self._poses[at], self._seen[at], robots, ball, self._noise, self._sigma,
+            self._draws, self._rates, self._noisy, self._drops,
+        )  # fmt: skip
         self.taken += 1
         if self.taken <= self.latency:
             return self._poses[0], self._seen[0]  # nothing that old yet: the first picture

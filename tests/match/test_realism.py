@@ -13,6 +13,7 @@ from mirosot_sim.match import Match, WheelCommand
 from mirosot_sim.match.radio import Radio
 from mirosot_sim.team.perception import Perception
 from mirosot_sim.vision import Camera
+from mirosot_sim.vision import camera as camera_module
 
 REAL = with_preset(load_league("small"), "real")
 
@@ -72,6 +73,26 @@ def test_missed_detections_at_the_configured_rates():
                                 (0.2, missed[-1], 2 * frames)):  # fmt: skip
         sigma = math.sqrt(rate * (1 - rate) / trials)
         assert abs(count / trials - rate) < 4 * sigma
+
+
+def test_the_compiled_picture_is_the_numpy_reference(monkeypatch):
+    """Two cameras on one seed, one putting its pictures together in numpy: the same noisy
+    poses and the same misses, picture for picture, each the truth plus its noise."""
+    vision = VisionConfig(latency_frames=2, robot_dropout=0.1, ball_dropout=0.2)
+    rng = np.random.default_rng(8)
+    cams = [Camera(6, vision, 0.002, 0.02, np.random.default_rng(5), views=2) for _ in range(2)]
+    for k in range(40):
+        robots, ball = rng.uniform(-1, 1, (6, 6)), rng.uniform(-1, 1, 4)
+        got = [cams[0].capture(robots, ball)]
+        with monkeypatch.context() as mp:
+            mp.setattr(camera_module, "picture", camera_module.picture_numpy)
+            got.append(cams[1].capture(robots, ball))
+        (p0, s0), (p1, s1) = got
+        assert np.array_equal(p0, p1) and np.array_equal(s0, s1), k
+    truth = np.vstack([robots[:, :3], [ball[0], ball[1], 0.0]])
+    now = cams[0]._poses[(cams[0].taken - 1) % 3]  # the picture just taken
+    assert 0 < np.abs(now - truth).max() < 0.02 * 6  # noisy, within six sigma
+    assert np.all(now[:, -1, 2] == 0.0)  # the ball has no heading
 
 
 def track(perception: Perception, camera: Camera, frames: int, dt: float, turn: bool):
