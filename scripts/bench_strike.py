@@ -24,7 +24,9 @@ outcome, angle), to replay one by its seed.
 ``--preset real``: the striker sees through its camera and estimator and drives through
 the radio's delay and the torque-limited motors of a robot of its own (README: presets),
 which the team has calibrated as a match would have by then (3 s of the calibration
-drive before the trial); ``--cold`` starts the calibration at the trial's first frame.
+drive before the trial), its camera, estimator and radio already running as a second
+of the scene's past left them; ``--cold`` starts the calibration at the trial's first
+frame.
 """
 
 from __future__ import annotations

@@ -24,7 +24,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from mirosot_sim.config import LeagueConfig, load_league, with_preset
+from mirosot_sim.config import GRAVITY, LeagueConfig, load_league, with_preset
 from mirosot_sim.match.radio import Radio
 from mirosot_sim.physics import World
 from mirosot_sim.physics.contacts import BALL, EpisodeCounter
@@ -45,6 +45,7 @@ OUTCOMES = ("hit", "off_angle", "timeout", "stalled", "void")
 STALL_SECONDS = 1.5  # no progress for this long (m below) while not at the ball: stalled
 STALL_MOVE = 0.03
 LEAVE_SECONDS = 0.3  # the ball's direction is read when it leaves the face, or after this
+PRIME_SECONDS = 1.0  # of the scene's past the striker's camera, estimator and radio have seen
 WARM_UP_SECONDS = 3.0  # of a calibration drive before a trial, under a preset that calibrates
 
 
@@ -81,6 +82,8 @@ class StrikeRunner:
     drive in the middle of the pitch, the others and the ball out of the way, through
     its camera and the team's fit; ``warm=False`` starts the fit from nothing at the
     trial's first frame instead (a robot calibrated only as it drives to the ball).
+    Under a preset with a camera, each trial starts with the striker's camera, estimator
+    and radio as ``PRIME_SECONDS`` of the scene's past left them (:meth:`_prime`).
     """
 
     def __init__(
@@ -194,6 +197,36 @@ class StrikeRunner:
             world.step(1)
         cal.restart()
 
+    def _prime(self, world: World, scene: StrikeScene, cam, est, cal, radio) -> None:
+        """The striker's software as it stands when the scene begins in a match: its camera
+        has been watching, its estimator tracking and its radio sending for ``PRIME_SECONDS``
+        of the scene's past (the striker driving straight at its speed, the others at rest,
+        the ball rolling to where it is), so that pictures and commands are in flight and a
+        moving striker is not taken for one at rest. Only the senses run: the world is not
+        stepped."""
+        dt, r = world.control_dt, world.robot.wheel_radius
+        x, y, th, v = scene.robot
+        robots = world.state().all_robots().copy()
+        ball0 = np.array(scene.ball, dtype=float)
+        speed = math.hypot(ball0[2], ball0[3])
+        along = ball0[2:] / speed if speed > 0 else np.zeros(2)
+        decel = self.league.ball.rolling_resistance * GRAVITY
+        meant = np.zeros((world.n_robots, 2))
+        meant[0] = v / r  # straight on at its speed
+        sent = meant[:1] / cal.factors[:1] if cal is not None else meant[:1]
+        ball = np.empty(4)
+        frames = int(round(PRIME_SECONDS / dt))
+        for k in range(frames, 0, -1):
+            t = k * dt  # seconds before the scene
+            robots[0, 0], robots[0, 1] = x - v * t * math.cos(th), y - v * t * math.sin(th)
+            was = speed + decel * t  # the ball was faster, as it has rolled since
+            ball[:2] = ball0[:2] - along * (speed * t + 0.5 * decel * t * t)
+            ball[2:] = along * was
+            est.update(*cam.capture(robots, ball))
+            est.sent(meant)
+            if radio is not None:
+                radio.send(sent)
+
     def run(self, scene: StrikeScene) -> StrikeResult:
         """Play one scene: the strike's outcome."""
         return self.measure(scene)[0]
@@ -230,6 +263,8 @@ class StrikeRunner:
         if cal is not None and self.warm:
             self._warm_up(world, cal, scene)
             _set_scene(world, scene)  # the same robots, the scene's start, bit for bit
+        if cam is not None:
+            self._prime(world, scene, cam, est, cal, radio)
         for frame in range(frames):
             s = world.state()
             seen, ball = s.all_robots(), s.ball

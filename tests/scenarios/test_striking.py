@@ -18,6 +18,7 @@ from mirosot_sim.config import load_league
 from mirosot_sim.physics import World
 from mirosot_sim.scenarios import StrikeRunner, StrikeScene, strike_scenes
 from mirosot_sim.scenarios.stats import wilson
+from mirosot_sim.scenarios.trial import _set_scene
 from mirosot_sim.team.striking import FIELD_MARGIN, strike_config
 from planners import WheelSpeedController, get_planner
 from planners.strike import at_corner
@@ -60,6 +61,34 @@ def test_the_strike_bounds_hold_under_the_real_preset(name):
             r = runner.run(_scene(heading, others))
             assert r.outcome == "hit" and abs(r.angle_deg) <= 15.0, (heading, others, r)
             assert r.contacts == 0 and r.time_s < 3.0
+
+
+def test_under_real_a_moving_striker_starts_the_trial_tracked_and_its_commands_in_flight():
+    """In a match the team has watched its striker drive for a while before it strikes: at
+    a trial's first frame the estimate of a robot driving at 0.8 m/s says so (not at rest,
+    as a fresh filter would) and what reaches its wheels is the command that holds that
+    speed (not the radio's empty line)."""
+    runner = StrikeRunner("bezier_like", league=LEAGUE, preset="real")
+    scene = replace(_scene(0.4), robot=(-0.36, -0.56, 0.4, 0.8))
+    world = runner._world(0)
+    _set_scene(world, scene)
+    cam, est, cal, radio = runner._senses(world, scene.seed)
+    runner._prime(world, scene, cam, est, cal, radio)
+    s = world.state()
+    views, _ = est.update(*cam.capture(s.all_robots(), s.ball))
+    seen = views[0, 0]
+    speed = math.hypot(seen[3], seen[4])
+    assert abs(speed - 0.8) < 0.05 and abs(math.remainder(seen[2] - 0.4, math.tau)) < 0.05
+    # predicted on over the chain to when its commands act: ahead of where it stands
+    ahead = math.hypot(seen[0] + 0.36, seen[1] + 0.56)
+    assert 0.0 < ahead < 0.8 * 0.2
+    arriving = radio.send(np.zeros((1, 2)))[0]
+    cruise = 0.8 / world.robot.wheel_radius
+    assert np.all(np.abs(arriving / cruise - 1.0) < 0.1)  # calibrated, within the spread
+    # a fresh filter, for contrast, sees it at rest
+    cam, est, cal, radio = runner._senses(world, scene.seed)
+    views, _ = est.update(*cam.capture(s.all_robots(), s.ball))
+    assert math.hypot(views[0, 0, 3], views[0, 0, 4]) < 0.1
 
 
 @pytest.mark.parametrize("name", ["bezier_like", "bezier"])
