@@ -522,8 +522,9 @@ def _compiled_preparation(team: Team) -> tuple:
 
 def _compiled_frame(team: Team) -> tuple | None:
     """(frame_kernel, the planner, its kernel inputs, the controller's vector, top speed,
-    bezier_kernel) for a team whose robots all use one compiled Bézier-family planner (else None),
-    the kernel called once so that it is compiled (or loaded from numba's cache)."""
+    bezier_kernel) for a team whose robots all use one compiled Bézier-family planner
+    (else None), the kernel called once so that it is compiled (or loaded from numba's
+    cache)."""
     if len(team._groups) != 1:
         return None
     planner, _ = next(iter(team._groups.values()))
@@ -531,10 +532,9 @@ def _compiled_frame(team: Team) -> tuple | None:
         return None
     from mirosot_sim.team import frame_kernel as fk
     from planners import bezier_kernel as bk
-    from planners.bezier_kernel import batch_buffers, planner_inputs
 
     n = team.n
-    inputs = planner_inputs(planner, _lams(((planner.config.lam_value, n),)))
+    inputs = bk.planner_inputs(planner, _lams(((planner.config.lam_value, n),)))
     cfp, top = team.controller.kernel_params(), float(team.controller.config.max_speed)
     kernel, tp, _ = team._kernel
     _, _, M, N, rows, stacks, _ = inputs
@@ -543,7 +543,7 @@ def _compiled_frame(team: Team) -> tuple | None:
         fk.team_frame(
             own, others, ball, -1.0, tp, kernel.PLAY_VECTOR, team._state.copy(),
             team._back_to.copy(), -1, _NO_IDX, _NO_POSES, team._faces.copy(), rows, stacks,
-            fp, ip, cfp, top, 1 / 60, *batch_buffers(n, M, N), np.empty((n, 2)),
+            fp, ip, cfp, top, 1 / 60, *bk.batch_buffers(n, M, N), np.empty((n, 2)),
         )  # fmt: skip
     return fk, planner, inputs, cfp, top, bk  # bk: no import statement in the frame
 

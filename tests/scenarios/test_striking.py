@@ -181,10 +181,10 @@ def test_the_bezier_planner_beats_the_univector_baseline_on_the_same_scenes(stri
 def test_on_the_strike_suite_under_real_the_bezier_planner_still_hits_where_it_aims():
     """The suite's bounds under the real preset (camera, estimator, radio, torque-limited
     motors, robots of their own that the striker calibrates as it drives), on half the
-    scenes to keep the time down. Measured on these 60: 52 within 30°, 0.07 contacts a
-    trial (52 without the calibration, 54 calibrated from nothing as it drives: on 60
-    scenes these differ by chance; bench_strike.py shows the calibration's effect on 800);
-    the bound leaves about two standard errors."""
+    scenes to keep the time down. Measured on these 60: 55 within 30°, 0.05 contacts a
+    trial (52 and 0.07 before the trial's senses were primed; 52 without the calibration,
+    54 calibrated from nothing as it drives: on 60 scenes these differ by chance;
+    bench_strike.py shows the effects on 800); the bound leaves about two standard errors."""
     runner = StrikeRunner("bezier_like", league=LEAGUE, preset="real")
     results = [runner.run(s) for f in ("open", "wall") for s in strike_scenes(SUITE // 2, f)]
     valid = [r for r in results if r.outcome != "void"]
