@@ -8,7 +8,7 @@ processing). The camera measures poses only: velocities are the team's to estima
 (``mirosot_sim.team.perception``). Several cameras (one per team) are drawn in one call:
 their noise and dropouts are independent. The picture is put together compiled (numba)
 where it is available, from the same draws as the numpy lines (a test holds them equal):
-at a frame's sizes a dozen small array calls cost ~25 µs in a match, one call ~3.
+a capture costs ~11 µs in a match so, ~27 with the numpy lines.
 """
 
 from __future__ import annotations
