@@ -108,24 +108,15 @@ class Match:
             nb = world.team_sizes["blue"]
             own = np.zeros((len(TEAMS), n), dtype=bool)
             own[0, :nb], own[1, nb:] = True, True  # each team knows its own commands
-            spec = world.robot
-            model = DriveModel(
-                spec.wheel_radius,
-                spec.axle_length,
-                spec.motor_time_constant,
-                spec.max_wheel_accel,
-                preset.radio.delay_frames,
-            )
+            model = DriveModel.nominal(world.robot, preset.radio.delay_frames)
             self._perception = Perception(
                 preset.estimator, n, world.control_dt, vision.latency_frames, len(TEAMS), own, model
             )
             if preset.calibration.window_frames:  # each team calibrates its own robots
-                self._calibration = WheelCalibration(
-                    preset.calibration, n, world.control_dt, vision.latency_frames, model,
-                    np.r_[np.zeros(nb, np.int64), np.ones(n - nb, np.int64)],
-                    (self.noise_xy, self.noise_th), spec.max_wheel_speed, world.pitch, spec.size,
-                    world.ball_radius,
-                )  # fmt: skip
+                view = np.r_[np.zeros(nb, np.int64), np.ones(n - nb, np.int64)]
+                self._calibration = WheelCalibration.for_world(
+                    world, view, (self.noise_xy, self.noise_th), model
+                )
         if preset.radio.delay_frames:
             self._radio = Radio(n, preset.radio.delay_frames)
 

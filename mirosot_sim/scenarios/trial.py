@@ -151,14 +151,7 @@ class StrikeRunner:
             cam = self._camera(world, np.random.default_rng([seed, 0xC4]))
             own = np.zeros((1, world.n_robots), dtype=bool)
             own[0, 0] = True  # the striker's software knows the striker's commands
-            spec = world.robot
-            model = DriveModel(
-                spec.wheel_radius,
-                spec.axle_length,
-                spec.motor_time_constant,
-                spec.max_wheel_accel,
-                self._delay,
-            )
+            model = DriveModel.nominal(world.robot, self._delay)
             est = Perception(
                 pre.estimator, world.n_robots, world.control_dt, pre.vision.latency_frames, 1,
                 own, model,
@@ -166,11 +159,7 @@ class StrikeRunner:
             if pre.calibration.window_frames:
                 view = np.full(world.n_robots, -1)
                 view[0] = 0  # the striker's team calibrates the striker
-                cal = WheelCalibration(
-                    pre.calibration, world.n_robots, world.control_dt,
-                    pre.vision.latency_frames, model, view, noise, spec.max_wheel_speed,
-                    world.pitch, spec.size, world.ball_radius,
-                )  # fmt: skip
+                cal = WheelCalibration.for_world(world, view, noise, model)
         radio = Radio(1, self._delay) if self._delay else None
         return cam, est, cal, radio
 

@@ -31,6 +31,7 @@ Numbers in SI units (m, rad, s); wheel order [left, right].
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -39,6 +40,9 @@ from mirosot_sim.config import CalibrationConfig
 from mirosot_sim.pitch import Pitch
 from mirosot_sim.team.perception import DriveModel
 from planners import accel
+
+if TYPE_CHECKING:
+    from mirosot_sim.physics import World
 
 TWO_PI = 2.0 * math.pi
 SQRT_HALF = math.sqrt(0.5)
@@ -118,6 +122,20 @@ class WheelCalibration:
         self._none_raw = np.zeros(n_robots, dtype=bool)
         self.compiled = accel.enabled()
         self.reset()
+
+    @classmethod
+    def for_world(
+        cls, world: World, view: np.ndarray, noise: tuple[float, float], model: DriveModel
+    ) -> WheelCalibration:
+        """The calibration of ``world``'s robots under its league's preset (its
+        ``[calibration]``, its camera's latency, the robot, the pitch and the ball), each
+        robot seen by the camera ``view`` gives it (-1: not calibrated); ``noise``: the
+        camera's (m, rad)."""
+        pre, spec = world.league.preset, world.robot
+        return cls(
+            pre.calibration, world.n_robots, world.control_dt, pre.vision.latency_frames, model,
+            view, noise, spec.max_wheel_speed, world.pitch, spec.size, world.ball_radius,
+        )  # fmt: skip
 
     def reset(self) -> None:
         """Forget everything: new robots."""

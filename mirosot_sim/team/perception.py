@@ -34,6 +34,7 @@ import numpy as np
 
 from mirosot_sim.compiled import kernels
 from mirosot_sim.config import EstimatorConfig
+from mirosot_sim.physics.drive import RobotSpec
 from planners import accel
 
 TWO_PI = 2 * math.pi
@@ -48,6 +49,17 @@ class DriveModel:
     motor_time_constant: float  # s
     max_wheel_accel: float  # rad/s²
     radio_delay_frames: int = 0
+
+    @classmethod
+    def nominal(cls, spec: RobotSpec, radio_delay_frames: int = 0) -> DriveModel:
+        """The nominal robot of ``spec`` (what the team assumes of every robot of it)."""
+        return cls(
+            spec.wheel_radius,
+            spec.axle_length,
+            spec.motor_time_constant,
+            spec.max_wheel_accel,
+            radio_delay_frames,
+        )
 
 
 def _wrap(a: np.ndarray) -> np.ndarray:

@@ -41,17 +41,8 @@ class Rig:
         pre, spec = league.preset, w.robot
         noise = (league.match.vision_noise_mm / 1000.0, math.radians(league.match.vision_noise_deg))
         self.camera = Camera(1, pre.vision, *noise, np.random.default_rng([seed, 7]), views=1)
-        model = DriveModel(
-            spec.wheel_radius,
-            spec.axle_length,
-            spec.motor_time_constant,
-            spec.max_wheel_accel,
-            pre.radio.delay_frames,
-        )
-        self.cal = WheelCalibration(
-            pre.calibration, 1, w.control_dt, pre.vision.latency_frames, model, np.zeros(1), noise,
-            spec.max_wheel_speed, w.pitch, spec.size, w.ball_radius,
-        )  # fmt: skip
+        model = DriveModel.nominal(spec, pre.radio.delay_frames)
+        self.cal = WheelCalibration.for_world(w, np.zeros(1), noise, model)
         self.calibrate = calibrate
         self.radio = Radio(1, pre.radio.delay_frames)
 
