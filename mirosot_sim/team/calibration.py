@@ -175,12 +175,7 @@ class WheelCalibration:
             pic % (w + 1), (pic - w) % (w + 1), pic >= w,
             self.info, self.vec, self.error, self.used, self.rejected, self._params,
         )  # fmt: skip
-        if self.compiled:
-            ck = kernels("mirosot_sim.team.calibration_kernel")
-
-            ck.fit(*args)
-        else:
-            fit(*args)
+        self._run(fit, args)
 
     def send(self, intended: np.ndarray, raw: np.ndarray | None = None) -> np.ndarray:
         """The set-points to send (a new array) for the (n, 2) ones the team means this
@@ -195,13 +190,15 @@ class WheelCalibration:
             np.asarray(intended, dtype=float), raw, self.error, self._wheels, self._ring, at,
             self._gain, self._limit, out,
         )  # fmt: skip
-        if self.compiled:
-            ck = kernels("mirosot_sim.team.calibration_kernel")
-
-            ck.advance(*args)
-        else:
-            advance(*args)
+        self._run(advance, args)
         return out
+
+    def _run(self, reference, args: tuple) -> None:
+        """``reference`` (:func:`fit` or :func:`advance`) on ``args``, compiled where the
+        kernels are on (``calibration_kernel`` compiles these same functions)."""
+        if self.compiled:
+            reference = getattr(kernels("mirosot_sim.team.calibration_kernel"), reference.__name__)
+        reference(*args)
 
 
 def calibration_drive(t: float) -> tuple[float, float]:
