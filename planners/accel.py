@@ -2,7 +2,8 @@
 
 The planners run on numpy alone (a team can take them to a robot that has nothing else);
 numba, a dependency of the simulator, compiles the per-robot loops of the Bézier planner
-and the controller so that a match's ten replans a frame cost microseconds. The numpy
+and the controller so that a match's ten replans a frame cost microseconds, and the field
+planners' shared finish (run-in, clamp, clearance report) and Jolly's candidate choice. The numpy
 code stays the reference: tests hold the two to each other. ``MIROSOT_NUMPY=1`` runs
 numpy even where numba is installed. A leaf module: it imports nothing of the package.
 """

@@ -9,11 +9,11 @@ clear candidate wins (if none is clear, the one with the largest clearance).
 from __future__ import annotations
 
 import dataclasses
-from functools import lru_cache
+from functools import cache, lru_cache
 
 import numpy as np
 
-from . import approach
+from . import accel, approach
 from . import clearance as rules
 from .base import ClearanceConfig, Planner, Request
 from .bezier import bernstein_like_derivatives
@@ -30,6 +30,32 @@ class JollyConfig(ClearanceConfig):
     num_fractions: int = 7
     max_fraction: float = 1.5
     num_points: int = 48
+
+
+def choose(pts, length, obs, need, struck, goal, clearance: float, box) -> int:
+    """Index of the shortest clear candidate curve (pts (C, m, 2), lengths (C,) m): one
+    that keeps every obstacle's need (:func:`planners.clearance.required`) where the
+    rules check it and does not enter the keep-out ``box``; with none clear, the one
+    with the largest slack. The reference; ``jolly_kernel.choose`` is its compiled twin."""
+    # candidates that would enter the keep-out box are never clear
+    slack = np.zeros(len(pts))
+    if box[0] != 0.0:
+        slack[rules.entering_any(pts, box)] = -1.0
+    if obs.shape[0]:
+        d_obs = np.hypot(*(pts[:, :, None, :] - obs[None, None]).transpose(3, 0, 1, 2))
+        mask = rules.checked(pts.reshape(-1, 2), goal, struck, clearance, obs)
+        free = np.where(mask.reshape(d_obs.shape), d_obs - need, np.inf).min((1, 2))
+        slack = np.minimum(slack, free)
+    ok = slack >= 0.0
+    return int(np.argmin(np.where(ok, length, np.inf))) if ok.any() else int(np.argmax(slack))
+
+
+@cache
+def _kernel():
+    """The compiled module, imported on first use (it imports numba)."""
+    from . import jolly_kernel
+
+    return jolly_kernel
 
 
 @lru_cache(maxsize=8)
@@ -71,20 +97,13 @@ class JollyCubicPlanner(Planner):
                 pts[:] = p0
             length = np.hypot(*np.diff(pts, axis=1).transpose(2, 0, 1)).sum(1)
             obs = req.obstacles[b]
-            # candidates that would enter the keep-out box are never clear
-            slack = np.zeros(len(pts))
-            if box[0] != 0.0:
-                slack[rules.entering_any(pts, box)] = -1.0
-            if obs.shape[0]:
-                need, struck = rules.required(p0, obs, cfg.clearance, prep.struck[b], cfg.margin)
-                d_obs = np.hypot(*(pts[:, :, None, :] - obs[None, None]).transpose(3, 0, 1, 2))
-                mask = rules.checked(pts.reshape(-1, 2), goals[b], struck, cfg.clearance, obs)
-                free = np.where(mask.reshape(d_obs.shape), d_obs - need, np.inf).min((1, 2))
-                slack = np.minimum(slack, free)
-            ok = slack >= 0.0
-            pick = (
-                int(np.argmin(np.where(ok, length, np.inf))) if ok.any() else int(np.argmax(slack))
-            )
+            need, struck = rules.required(p0, obs, cfg.clearance, prep.struck[b], cfg.margin)
+            args = (obs, need, struck, goals[b], cfg.clearance, box)
+            if accel.enabled():
+                order = np.argsort(length, kind="stable")
+                pick = int(_kernel().choose(pts, order, *args[:-1], *map(float, box)))
+            else:
+                pick = choose(pts, length, *args)
             curves.append(pts[pick])
             control[b] = ctrl[pick]
         return finish(curves, req, prep, cfg, self.name, control)

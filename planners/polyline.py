@@ -9,9 +9,11 @@ judges the result by the shared clearance rules, robot by robot.
 from __future__ import annotations
 
 import math
+from functools import cache
 
 import numpy as np
 
+from . import accel
 from . import clearance as rules
 from .base import Request
 from .field import clamp
@@ -43,6 +45,51 @@ def _tangents(points: np.ndarray, fallback: float) -> np.ndarray:
     return out
 
 
+def _headings(pts: np.ndarray, goal: np.ndarray, end: np.ndarray, n_run: int) -> np.ndarray:
+    """Headings (rad) of a finished polyline: its tangents, the run-in's own direction
+    along the run-in and at E."""
+    heading = _tangents(pts, float(goal[2]))
+    if n_run:
+        heading[-n_run - 1 :] = math.atan2(goal[1] - end[1], goal[0] - end[0])
+    return heading
+
+
+@cache
+def _kernel():
+    """The compiled module, imported on first use (it imports numba)."""
+    from . import polyline_kernel
+
+    return polyline_kernel
+
+
+def _row_compiled(kernel, approach, b: int, req: Request, prep, cfg):
+    """One robot's row of :func:`finish` by ``polyline_kernel.row`` (the same numbers)."""
+    goals, ends, lengths, faces, direct, fields, touched = prep
+    limits, box = fields[b]
+    obs = req.obstacles[b]
+    struck = touched[b] if touched[b] is not None else np.zeros(obs.shape[0], dtype=bool)
+    pts, s, kap, n_run, clear, dmin, tight, blocked = kernel.row(
+        np.asarray(approach, dtype=np.float64),
+        bool(direct[b]),
+        float(req.starts[b, 0]),
+        float(req.starts[b, 1]),
+        ends[b],
+        goals[b],
+        float(lengths[b]),
+        int(cfg.run_in_points),
+        np.asarray(limits, dtype=np.float64),
+        np.asarray(box, dtype=np.float64),
+        obs,
+        np.asarray(struck, dtype=np.bool_),
+        float(cfg.clearance),
+        float(cfg.margin),
+        2.0,
+    )
+    heading = _headings(pts, goals[b], ends[b], n_run)
+    run_at = 0.0 if direct[b] else (float(s[-n_run - 1]) if n_run else math.inf)
+    return pts, s, kap, heading, (bool(clear), float(dmin), float(tight), float(blocked)), run_at
+
+
 def finish(
     approach: list[np.ndarray],
     req: Request,
@@ -60,7 +107,11 @@ def finish(
     B = len(req)
     R = cfg.clearance
     rows = []
+    compiled = _kernel() if accel.enabled() else None
     for b in range(B):
+        if compiled is not None:
+            rows.append(_row_compiled(compiled, approach[b], b, req, prep, cfg))
+            continue
         pts = np.asarray(approach[b], dtype=np.float64)
         if direct[b]:
             pts = np.array([req.starts[b, :2], ends[b, :2]])
@@ -75,9 +126,7 @@ def finish(
         limits, box = fields[b]
         pts[1:] = clamp(pts[1:], limits)  # the robot may stand nearer a wall than the margin
         n_run = run.shape[0]
-        heading = _tangents(pts, float(goal[2]))
-        if n_run:
-            heading[-n_run - 1 :] = math.atan2(goal[1] - ends[b, 1], goal[0] - ends[b, 0])
+        heading = _headings(pts, goal, ends[b], n_run)
         kap = discrete_curvature(pts)
         if n_run:
             kap[-n_run:] = 0.0

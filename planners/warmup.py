@@ -21,5 +21,7 @@ def warm_up() -> None:
     for run_in in (0.0, 0.1):
         path = get_planner("bezier").plan_batch(start, goal, obstacles, run_in=run_in)
         WheelSpeedController().command_batch(path, start[:, :3], start[:, 3], np.zeros(1))
+        # the field planners' finish and Jolly's candidate choice
+        get_planner("jolly_cubic").plan_batch(start, goal, obstacles, run_in=run_in)
     for ball in ((0.5, 0.0, 0.0, 0.0), (0.5, 0.0, 0.3, 0.1)):  # at rest and rolling
         strike_pose((0.0, 0.0, 0.0, 0.0), ball, (1.0, 0.0))
