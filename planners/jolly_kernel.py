@@ -4,10 +4,10 @@
 visits the candidates shortest first and stops at the first clear one, which is the
 reference's pick (the shortest clear candidate, the first of equal ones): a robot with a
 clear way checks one or a few curves instead of all 49 against every obstacle. Only when
-none is clear does it measure them all (the one with the largest clearance wins, the
-first of equal ones, as ``argmax`` picks). The arithmetic of a candidate's slack is the
+none is clear does it go through them all for the largest slack (the first of equal ones,
+as ``argmax`` picks), dropping each as soon as it cannot beat the best so far. The arithmetic of a candidate's slack is the
 reference's, element for element, so the two pick the same curve; imported only when
-:func:`planners.accel.enabled`.
+``jolly`` finds it enabled (:func:`planners.accel.enabled`).
 """
 
 from __future__ import annotations
@@ -17,16 +17,12 @@ import math
 import numba
 import numpy as np
 
-from . import accel
-
-accel.guard_cache(__file__)
-
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
 
 
 @_jit
 def _enters(pts, c, side, front, half):
-    """Whether candidate c enters the keep-out box after leaving it (or never leaving)."""
+    """Whether candidate c enters the keep-out box after having been outside it."""
     if side == 0.0:
         return False
     out = False

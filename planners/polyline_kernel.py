@@ -12,15 +12,15 @@ when :func:`planners.accel.enabled`.
 from __future__ import annotations
 
 import math
-import os
 
 import numba
 import numpy as np
 
-from . import accel
+from . import accel, clearance
 from .clearance import FAR, NEAR_SLACK, NEAR_SLACK_BLOCKED
 
-accel.guard_cache(__file__, os.path.join(os.path.dirname(__file__), "clearance.py"))
+# the clearance rules' constants are frozen into the machine code
+accel.guard_cache(__file__, clearance.__file__)
 
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
 
