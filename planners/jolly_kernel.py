@@ -5,9 +5,10 @@ visits the candidates shortest first and stops at the first clear one, which is 
 reference's pick (the shortest clear candidate, the first of equal ones): a robot with a
 clear way checks one or a few curves instead of all 49 against every obstacle. Only when
 none is clear does it go through them all for the largest slack (the first of equal ones,
-as ``argmax`` picks), dropping each as soon as it cannot beat the best so far. The arithmetic of a candidate's slack is the
-reference's, element for element, so the two pick the same curve; imported only when
-``jolly`` finds it enabled (:func:`planners.accel.enabled`).
+as ``argmax`` picks), dropping each as soon as it cannot beat the best so far. The
+arithmetic of a candidate's slack is the reference's, element for element, so the two
+pick the same curve; imported only when ``jolly`` finds it enabled
+(:func:`planners.accel.enabled`).
 """
 
 from __future__ import annotations

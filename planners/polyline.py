@@ -3,7 +3,9 @@
 The field planners (straight, Jolly's cubic, APF, univector) produce a polyline from the
 robot to the approach end E; this appends the straight run-in to the goal, keeps every
 sample after the start on the field, computes arc length, heading and curvature, and
-judges the result by the shared clearance rules, robot by robot.
+judges the result by the shared clearance rules, robot by robot. With numba
+(:func:`planners.accel.enabled`) each robot's row is one compiled call
+(``polyline_kernel.row``: the same numbers to the last bit; the headings stay here).
 """
 
 from __future__ import annotations

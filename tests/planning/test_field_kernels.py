@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from planners import accel, get_planner
-from planners.jolly import _cubic, choose
+from planners.jolly import choose
 from planners.scenes import random_scene
 
 pytestmark = pytest.mark.skipif(
@@ -82,7 +82,7 @@ def test_compiled_field_planners_give_the_reference_paths_bit_for_bit(name, seed
 
 
 def test_the_reference_picks_the_shortest_clear_candidate_else_the_largest_slack():
-    # three straight candidates along y = 0, 0.2 and 0.4 (lengths 1.0, 1.1, 1.2 m),
+    # three straight candidates along y = 0, 0.2 and 0.4, given lengths 1.0, 1.1, 1.2 m,
     # an obstacle on the first: the second is the shortest clear one
     x = np.linspace(0.0, 1.0, 5)
     pts = np.stack([np.c_[x, np.full(5, y)] for y in (0.0, 0.2, 0.4)])
@@ -94,8 +94,11 @@ def test_the_reference_picks_the_shortest_clear_candidate_else_the_largest_slack
     kernel = pytest.importorskip("planners.jolly_kernel")
     order = np.argsort(length, kind="stable")
     assert kernel.choose(pts, order, obs, need, none, goal, 0.15, 0.0, 0.0, 0.0) == 1
+    # kept exactly (0.2 m off, a need of 0.2 m: a slack of 0) counts as clear
+    need = np.array([0.2])
+    assert choose(pts, length, obs, need, none, goal, 0.15, (0.0, 0.0, 0.0)) == 1
+    assert kernel.choose(pts, order, obs, need, none, goal, 0.15, 0.0, 0.0, 0.0) == 1
     # a need none keeps (0.5 m): the farthest curve from the obstacle (y = 0.4) wins
     need = np.array([0.5])
     assert choose(pts, length, obs, need, none, goal, 0.15, (0.0, 0.0, 0.0)) == 2
     assert kernel.choose(pts, order, obs, need, none, goal, 0.15, 0.0, 0.0, 0.0) == 2
-    assert _cubic(5).shape == (5, 4)
