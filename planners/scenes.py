@@ -6,6 +6,10 @@ import numpy as np
 
 PITCH_LO = np.array([-1.1, -0.9])  # m, corners of the 220 x 180 cm field
 PITCH_HI = np.array([1.1, 0.9])
+# the same pitch as the planners' field parameters (m): corner triangles 7 cm, and with
+# the goal areas, 15 cm deep and 50 cm wide
+MIDDLE_FIELD = dict(field_half_length=1.1, field_half_width=0.9, field_corner=0.07)
+MIDDLE_AREAS = {**MIDDLE_FIELD, "field_goal_area_depth": 0.15, "field_goal_area_half_width": 0.25}
 
 
 def random_scene(

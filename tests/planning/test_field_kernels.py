@@ -14,19 +14,12 @@ import pytest
 
 from planners import accel, get_planner
 from planners.jolly import choose
-from planners.scenes import random_scene
+from planners.scenes import MIDDLE_AREAS, random_scene
 
 pytestmark = pytest.mark.skipif(
     not accel.available(), reason="compiled kernels are off (MIROSOT_NUMPY=1 or no numba)"
 )
 
-AREA = dict(
-    field_half_length=1.1,
-    field_half_width=0.9,
-    field_corner=0.07,
-    field_goal_area_depth=0.15,
-    field_goal_area_half_width=0.25,
-)
 ATTRS = ("points", "s", "curvature", "heading", "goal", "clear", "blocked_s", "tight_s")
 
 
@@ -62,7 +55,7 @@ def scenes(rng, n):
     [("jolly_cubic", 0), ("jolly_cubic", 1), ("straight", 2), ("apf", 3), ("univector", 4)],
 )
 def test_compiled_field_planners_give_the_reference_paths_bit_for_bit(name, seed):
-    p = get_planner(name, **AREA)
+    p = get_planner(name, **MIDDLE_AREAS)
     unclear = direct = 0
     for s, g, o, keep, balls, push, run in scenes(
         np.random.default_rng(seed), 24 if seed < 2 else 8

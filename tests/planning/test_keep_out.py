@@ -9,15 +9,8 @@ import pytest
 from planners import get_planner
 from planners.clearance import entering
 from planners.field import keep_out_box
+from planners.scenes import MIDDLE_AREAS
 
-# the middle league's pitch: 220 x 180 cm, goal areas 15 cm deep and 50 cm wide
-AREA = dict(
-    field_half_length=1.1,
-    field_half_width=0.9,
-    field_corner=0.07,
-    field_goal_area_depth=0.15,
-    field_goal_area_half_width=0.25,
-)
 NAMES = ["apf", "bezier", "bezier_like", "jolly_cubic", "straight", "univector"]
 
 
@@ -45,7 +38,7 @@ def inside(x, y, box):
 
 @pytest.mark.parametrize("name", NAMES)
 def test_paths_from_outside_never_enter_the_keep_out_box(name):
-    p = get_planner(name, **AREA)
+    p = get_planner(name, **MIDDLE_AREAS)
     rng = np.random.default_rng(7)
     outside = 0
     for starts, goals, obs, run, side in scenes(rng):
@@ -68,7 +61,7 @@ def test_paths_from_outside_never_enter_the_keep_out_box(name):
 
 
 def test_the_box_is_the_goal_area_grown_by_the_keep_out_margin():
-    p = get_planner("bezier_like", **AREA)
+    p = get_planner("bezier_like", **MIDDLE_AREAS)
     m = p.config.keep_out_margin
     assert keep_out_box(p.config, 1) == pytest.approx((1.0, 1.1 - 0.15 - m, 0.25 + m))
     assert keep_out_box(p.config, -1)[0] == -1.0
@@ -79,7 +72,7 @@ def test_the_box_is_the_goal_area_grown_by_the_keep_out_margin():
 
 @pytest.mark.parametrize("name", NAMES)
 def test_a_goal_in_the_box_moves_to_its_nearest_edge_and_a_robot_in_it_leaves(name):
-    p = get_planner(name, **AREA)
+    p = get_planner(name, **MIDDLE_AREAS)
     box = keep_out_box(p.config, 1)
     _, front, half = box
     # a goal deep in the middle of the area: out by the front; one near its side: out there
@@ -97,7 +90,7 @@ def test_a_goal_in_the_box_moves_to_its_nearest_edge_and_a_robot_in_it_leaves(na
 
 @pytest.mark.parametrize("name", ["bezier_like", "straight"])
 def test_a_robot_turns_round_the_box_corner_by_way_of_a_point_beside_it(name):
-    p = get_planner(name, **AREA)
+    p = get_planner(name, **MIDDLE_AREAS)
     _, front, half = keep_out_box(p.config, 1)
     # in front of the box, its goal beside it: first to the corner on the goal's side
     path = p.plan((0.8, -0.1, 0.0, 0.0), (1.0, 0.5, 0.0), run_in=0.15, keep_out=1)

@@ -14,14 +14,13 @@ import numpy as np
 import pytest
 
 from planners import Path, accel, get_planner, plan_together
-from planners.scenes import random_scene
+from planners.scenes import MIDDLE_AREAS, MIDDLE_FIELD, random_scene
 
 pytestmark = pytest.mark.skipif(
     not accel.available(), reason="compiled kernels are off (MIROSOT_NUMPY=1 or no numba)"
 )
 
-FIELD = dict(field_half_length=1.1, field_half_width=0.9, field_corner=0.07)
-AREA = {**FIELD, "field_goal_area_depth": 0.15, "field_goal_area_half_width": 0.25}
+FIELD, AREA = MIDDLE_FIELD, MIDDLE_AREAS
 CONFIGS = [
     ("bezier_like", {**AREA, "escape_within": 0.05}),
     ("bezier", {**AREA, "keep_out_margin": 0.0}),
