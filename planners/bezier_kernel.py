@@ -508,10 +508,7 @@ def _plan_rows(
                 n_tail += 1
             tail_x[n_tail], tail_y[n_tail] = ex, ey
             n_tail += 1
-        for j in range(k):  # clearance.required
-            d0 = math.hypot(ob[j, 0] - x0, ob[j, 1] - y0)
-            floor = R - fp[F_MARGIN] if d0 >= R - fp[F_MARGIN] else 0.0
-            need[j] = max(d0 - NEAR_SLACK, floor) if d0 < R else R
+        _required(ob, k, x0, y0, R, fp[F_MARGIN], need)
         free_start = abs(v) < fp[F_FREE_START]
 
         # --- obstacles near the way
@@ -764,6 +761,15 @@ def _report(pts, s, M, obs, need, struck, gx, gy, gth, clearance, margin, kside,
     tight_s = s[first_tight] if first_tight < M else np.inf
     blocked_s = s[first_blocked] if first_blocked < M else np.inf
     return first_tight == M, dmin, tight_s, blocked_s
+
+
+@_jit
+def _required(obs, k, x0, y0, clearance, margin, need):
+    """clearance.required for the first k obstacles of a robot at (x0, y0), into need."""
+    for j in range(k):
+        d0 = math.hypot(obs[j, 0] - x0, obs[j, 1] - y0)
+        floor = clearance - margin if d0 >= clearance - margin else 0.0
+        need[j] = max(d0 - NEAR_SLACK, floor) if d0 < clearance else clearance
 
 
 @_jit

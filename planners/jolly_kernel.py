@@ -18,22 +18,13 @@ import math
 import numba
 import numpy as np
 
+from . import accel, bezier_kernel
+from .bezier_kernel import _entering
+
+# the Bézier kernel's box test is frozen into the machine code
+accel.guard_cache(__file__, bezier_kernel.__file__)
+
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
-
-
-@_jit
-def _enters(pts, c, side, front, half):
-    """Whether candidate c enters the keep-out box after having been outside it."""
-    if side == 0.0:
-        return False
-    out = False
-    for i in range(pts.shape[1]):
-        inside = side * pts[c, i, 0] > front and abs(pts[c, i, 1]) < half
-        if not inside:
-            out = True
-        elif out:
-            return True
-    return False
 
 
 # the largest double below 0: "at most this" is "below 0"
@@ -46,7 +37,8 @@ def _slack(pts, c, obs, need, struck, goal, R, side, front, half, floor):
     smallest distance beyond the need of any checked (sample, obstacle) pair (0 when it
     keeps every need and with no obstacles). Returns as soon as the slack is known to be
     at most ``floor`` (then with some value at most ``floor``)."""
-    slack = -1.0 if _enters(pts, c, side, front, half) else 0.0
+    m = pts.shape[1]
+    slack = -1.0 if _entering(pts[c], m, side, front, half) < m else 0.0
     k = obs.shape[0]
     if slack <= floor or k == 0:
         return slack

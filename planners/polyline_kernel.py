@@ -16,38 +16,15 @@ import math
 import numba
 import numpy as np
 
-from . import accel, clearance
+from . import accel, bezier_kernel, clearance
+from .bezier_kernel import _clamp, _entering, _required
 from .clearance import FAR, NEAR_SLACK, NEAR_SLACK_BLOCKED
 
-# the clearance rules' constants are frozen into the machine code
-accel.guard_cache(__file__, clearance.__file__)
+# the clearance rules' constants and the Bézier kernel's helpers are frozen into the
+# machine code
+accel.guard_cache(__file__, clearance.__file__, bezier_kernel.__file__)
 
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
-
-
-@_jit
-def _clamp(x, y, lim):
-    """field.clamp for one point (limits: x, y, cut, a, b, c)."""
-    xl, yl, cut, a, b, c = lim[0], lim[1], lim[2], lim[3], lim[4], lim[5]
-    if a != 0.0 or b != 0.0:
-        excess = max(a * x + b * y - c, 0.0)
-        x -= a * excess
-        y -= b * excess
-    if not math.isfinite(xl):
-        return x, y
-    x = min(max(x, -xl), xl)
-    y = min(max(y, -yl), yl)
-    excess = abs(x) + abs(y) - cut
-    if excess > 0.0:
-        half = 0.5 * excess
-        x -= math.copysign(half, x)
-        y -= math.copysign(half, y)
-    return x, y
-
-
-@_jit
-def _inside(x, y, side, front, half):
-    return side * x > front and abs(y) < half
 
 
 @_jit
@@ -81,8 +58,9 @@ def row(approach, direct, sx, sy, end, goal, length, count, lim, box, obs, touch
         buf[1, 0], buf[1, 1] = buf[0, 0], buf[0, 1]
         m = 2
     pts = buf[:m].copy()
+    lim_args = (lim[0], lim[1], lim[2], lim[3], lim[4], lim[5])
     for i in range(1, m):  # the robot may stand nearer a wall than the margin
-        pts[i, 0], pts[i, 1] = _clamp(pts[i, 0], pts[i, 1], lim)
+        pts[i, 0], pts[i, 1] = _clamp(pts[i, 0], pts[i, 1], *lim_args)
     # arc length (a running sum, as cumsum) and Menger curvature
     s = np.zeros(m)
     for i in range(1, m):
@@ -102,20 +80,9 @@ def row(approach, direct, sx, sy, end, goal, length, count, lim, box, obs, touch
     # the clearance each obstacle needs (clearance.required)
     k = obs.shape[0]
     need = np.empty(k)
-    for j in range(k):
-        d0 = np.hypot(obs[j, 0] - sx, obs[j, 1] - sy)
-        floor = R - margin if d0 >= R - margin else 0.0
-        need[j] = max(d0 - NEAR_SLACK, floor) if d0 < R else R
+    _required(obs, k, sx, sy, R, margin, need)
     # the report (clearance.report)
-    side, front, half = box[0], box[1], box[2]
-    into = m
-    if side != 0.0:
-        i = 0
-        while i < m and _inside(pts[i, 0], pts[i, 1], side, front, half):
-            i += 1
-        while i < m and not _inside(pts[i, 0], pts[i, 1], side, front, half):
-            i += 1
-        into = i
+    into = _entering(pts, m, box[0], box[1], box[2])
     if k == 0:
         if into < m:
             return pts, s, kap, n_run, False, np.inf, s[into], s[into]
