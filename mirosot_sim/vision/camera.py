@@ -91,6 +91,13 @@ class Camera:
         self._noise = np.zeros((views, n_robots + 1, 3))
         self._draws = np.zeros((views, n_robots + 1))
         self.taken = 0  # pictures taken since the last reset
+        # compiled (or loaded from numba's cache) now, on scratch arrays of the capture's
+        # types, so that no timed frame pays for it
+        picture(
+            np.zeros_like(self._poses[0]), np.ones_like(self._seen[0]),
+            np.zeros((n_robots, 6)), np.zeros(4), self._noise, self._sigma, self._draws,
+            self._rates, self._noisy, self._drops,
+        )  # fmt: skip
 
     def reset(self, rng: np.random.Generator) -> None:
         """No pictures on their way; draw noise from ``rng`` from now on."""
