@@ -64,7 +64,10 @@ _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
     F_KEEP_HALF,
     F_ESCAPE_WITHIN,
     F_ESCAPE_GAP,
-) = range(21)
+    F_SPEED_MARGIN,
+    F_SPEED_MARGIN_MAX,
+    F_SPEED_MARGIN_END,
+) = range(24)
 I_HEADING, I_STRAIGHT_END, I_MAX_OBS, I_ITERS, I_REVERSE, I_RUN_POINTS = range(6)
 
 
@@ -427,6 +430,7 @@ def _plan_rows(
     mem_x, mem_y = np.empty(max(K, 1)), np.empty(max(K, 1))
     tail_x, tail_y = np.empty(3), np.empty(3)
     need, struck = np.empty(k), np.zeros(k, dtype=np.bool_)
+    aim = np.empty(k)
     idx, d2 = np.zeros(k, dtype=np.int64), np.empty(k)
     sides = np.zeros((k, 2))
     near = np.empty(k, dtype=np.int64)
@@ -509,6 +513,10 @@ def _plan_rows(
             tail_x[n_tail], tail_y[n_tail] = ex, ey
             n_tail += 1
         _required(ob, k, x0, y0, R, fp[F_MARGIN], need)
+        extra = min(fp[F_SPEED_MARGIN] * abs(v), fp[F_SPEED_MARGIN_MAX])
+        for j in range(k):  # bezier_planner.aimed
+            far = math.hypot(ob[j, 0] - ex, ob[j, 1] - ey) > fp[F_SPEED_MARGIN_END]
+            aim[j] = R + extra if need[j] == R and not struck[j] and far else need[j]
         free_start = abs(v) < fp[F_FREE_START]
 
         # --- obstacles near the way
@@ -562,7 +570,7 @@ def _plan_rows(
                 hmax = max(hmax, math.sqrt(hx * hx + hy * hy))
             allow = 0.25 * hmax * hmax
             box = _bbox(px, py)
-            reach = math.sqrt(R * R + allow)
+            reach = math.sqrt((R + extra) * (R + extra) + allow)
             for j in range(k):  # farther obstacles cannot be too close; members are needed
                 seen[j] = _within(ob[j, 0], ob[j, 1], box, reach)
             for a in range(n_mem):
@@ -570,7 +578,7 @@ def _plan_rows(
             _closest(px, py, ob, gx, gy, gth, struck, R, idx, d2, seen)
             any_bad = False
             for j in range(k):
-                bad[j] = d2[j] < need[j] * need[j] + allow
+                bad[j] = d2[j] < aim[j] * aim[j] + allow
                 any_bad = any_bad or bad[j]
             if it == 0:
                 repaired = any_bad
@@ -605,7 +613,7 @@ def _plan_rows(
                     if mem_j[a] == j:
                         slot = a
                 w = 0.0 if slot < 0 else W[2 + slot, i]
-                lack = math.sqrt(need[j] * need[j] + allow) + fp[F_REPAIR_MARGIN] - math.sqrt(d2[j])
+                lack = math.sqrt(aim[j] * aim[j] + allow) + fp[F_REPAIR_MARGIN] - math.sqrt(d2[j])
                 if free_start and W[1, i] > w:
                     turn_x += OVERSHOOT * lack / W[1, i] * sides[j, 0]
                     turn_y += OVERSHOOT * lack / W[1, i] * sides[j, 1]
@@ -851,6 +859,9 @@ def kernel_params(cfg) -> tuple[np.ndarray, np.ndarray]:
             keep_half,
             cfg.escape_within,
             cfg.escape_gap,
+            cfg.speed_margin,
+            cfg.speed_margin_max,
+            cfg.speed_margin_end,
         ]
     )
     ip = np.array(

@@ -75,6 +75,15 @@ class BezierConfig(ClearanceConfig):
     instead of 0.036-0.043, success alike), but a team whose robots all back out of
     every robot they brush lost its matches (bezier_like against straight, seeds 0-4 in
     both colours: -13 goals in 9 games); the team backs a stalled robot off by itself.
+    A robot moving at v m/s places and repairs its curve for speed_margin·|v| more than
+    the clearance (speed_margin in seconds; at most speed_margin_max m) from the robots it
+    passes farther than speed_margin_end from E (:func:`aimed`); the clearance report is
+    not changed by it, so a path that keeps less is still clear and driven at speed, and
+    round the ball, where the approach is tight, the clearance alone holds. Passing at
+    the clearance and no more, a fast robot brushed robots that moved (most of the strike
+    suite's contacts at speed): on 2000 fresh strike scenes under `real` (seeds 2000-2999,
+    both families) contacts fell from 0.064 / 0.071 a trial (bezier_like / bezier) to
+    0.047 / 0.049 at 0.04 s, success alike (README, "Benchmarks").
     """
 
     # m beyond the bounding circles: none (clearance 0.106 m). A robot that keeps 4.5 cm
@@ -98,6 +107,9 @@ class BezierConfig(ClearanceConfig):
     free_start_speed: float = 0.3
     escape_within: float = 0.0
     escape_gap: float = 0.03
+    speed_margin: float = 0.04
+    speed_margin_max: float = 0.06
+    speed_margin_end: float = 0.2
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -277,6 +289,7 @@ def plan_one(
         ]
         tail = [*behind, E]
     need, struck = rules.required(P0, obs, R, struck, cfg.margin)
+    aim = aimed(need, struck, obs, E, R, min(cfg.speed_margin * abs(v), cfg.speed_margin_max), cfg)
     free_start = abs(v) < cfg.free_start_speed  # it can still turn on the spot
 
     # --- obstacles near the way become control points, in the order the way passes them
@@ -307,7 +320,7 @@ def plan_one(
         h = np.hypot(*np.diff(pts, axis=0).T)
         allow = 0.25 * float(h.max()) ** 2
         idx, d2 = _closest(pts, obs, rules.checked(pts, G, struck, R, obs))
-        bad = [j for j in range(k) if d2[j] < need[j] ** 2 + allow]
+        bad = [j for j in range(k) if d2[j] < aim[j] ** 2 + allow]
         if it == 0:
             repaired = bool(bad)
         if not bad:
@@ -326,7 +339,7 @@ def plan_one(
             i = int(idx[j])
             slot = slots.get(j)
             w = 0.0 if slot is None else W[i, len(head) + slot]
-            lack = math.sqrt(need[j] ** 2 + allow) + cfg.repair_margin - math.sqrt(d2[j])
+            lack = math.sqrt(aim[j] ** 2 + allow) + cfg.repair_margin - math.sqrt(d2[j])
             if free_start and W[i, 1] > w:
                 turn += OVERSHOOT * lack / W[i, 1] * sides[j]
                 continue  # the start's direction decides there: turn it instead
@@ -390,6 +403,14 @@ def plan_one(
         control_points=P,
         order=n,
     )
+
+
+def aimed(need, struck, obs, E, R: float, extra: float, cfg: BezierConfig) -> np.ndarray:
+    """(k,) the distance (m) the control points and the repair aim for from each obstacle:
+    ``extra`` m beyond the clearance from those the path must keep the clearance from
+    (not touched, not struck) farther than speed_margin_end from E, the need elsewhere."""
+    far = np.hypot(obs[:, 0] - E[0], obs[:, 1] - E[1]) > cfg.speed_margin_end
+    return np.where((need == R) & ~struck & far, R + extra, need)
 
 
 def escape_point(x0: float, y0: float, obs: np.ndarray, n: int, cfg: BezierConfig):

@@ -8,7 +8,8 @@ made to raise: none of them runs under the ideal preset; the match's re-made aga
 path near its goal may no longer pass through the ball from its far side, branch hit, and
 for the keeper on its goal line, mirosot_sim.team.keeper, branch keep; and when the
 Bézier paths' margin went from 4.5 cm to none, on an AMD EPYC only: the AVX-512
-digests of before were dropped, as no machine here has AVX-512 to re-make them).
+digests of before were dropped, as no machine here has AVX-512 to re-make them); and
+when the Bézier paths took room to spare at speed (``speed_margin``).
 
 A change that is meant to alter play (team play, physics) changes these digests too:
 re-make them with ``python tests/match/test_ideal_unchanged.py`` on the code whose play
@@ -39,11 +40,11 @@ from mirosot_sim.state import TEAMS
 DIGESTS = {
     "compiled": (
         "2f5926071e3e7a475fa85992a63019f17e15b0ecd4e0f8ae8702e86e9160e25f",
-        ("a334c7ef8d16910a299ed5f63bd7366847d7a1c82ecccd054ebfedd16cd202f9",),  # AVX2
+        ("a2fedb0fbe7b5c12007887884530d35d67dce3b5503cd80cc1cef66738cf8738",),  # AVX2
     ),
     "numpy": (
         "4710f2d1f258db1070529b3cb76ced24fcc09ef25f1ab794b8e0a6838d019712",
-        ("d2d19866584685c2f8da95306658eebfc6eb9e426c745fb3efc191d6bb1f37b1",),  # AVX2
+        ("e64349ed6c678564739bf1150f13eebbedaa317ed6531e693c41338076f5ea01",),  # AVX2
     ),
 }
 
