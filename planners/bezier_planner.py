@@ -80,10 +80,11 @@ class BezierConfig(ClearanceConfig):
     passes farther than speed_margin_end from E (:func:`aimed`); the clearance report is
     not changed by it, so a path that keeps less is still clear and driven at speed, and
     round the ball, where the approach is tight, the clearance alone holds. Passing at
-    the clearance and no more, a fast robot brushed robots that moved (most of the strike
-    suite's contacts at speed): on 2000 fresh strike scenes under `real` (seeds 2000-2999,
-    both families) contacts fell from 0.064 / 0.071 a trial (bezier_like / bezier) to
-    0.047 / 0.049 at 0.04 s, success alike (README, "Benchmarks").
+    the clearance and no more, a fast robot brushed robots that moved (about a quarter of
+    the strike suite's contacts, 15 of 55 in 600 scenes): on 2000 fresh strike scenes
+    under `real` (seeds 2000-2999, both families) contacts fell from 0.064 / 0.071 a
+    trial (bezier_like / bezier) to 0.047 / 0.049 at 0.04 s, success alike (README,
+    "Benchmarks").
     """
 
     # m beyond the bounding circles: none (clearance 0.106 m). A robot that keeps 4.5 cm
@@ -289,7 +290,8 @@ def plan_one(
         ]
         tail = [*behind, E]
     need, struck = rules.required(P0, obs, R, struck, cfg.margin)
-    aim = aimed(need, struck, obs, E, R, min(cfg.speed_margin * abs(v), cfg.speed_margin_max), cfg)
+    extra = min(cfg.speed_margin * abs(v), cfg.speed_margin_max)
+    aim = aimed(need, struck, obs, E, R, extra, cfg.speed_margin_end)
     free_start = abs(v) < cfg.free_start_speed  # it can still turn on the spot
 
     # --- obstacles near the way become control points, in the order the way passes them
@@ -405,11 +407,11 @@ def plan_one(
     )
 
 
-def aimed(need, struck, obs, E, R: float, extra: float, cfg: BezierConfig) -> np.ndarray:
+def aimed(need, struck, obs, E, R: float, extra: float, end: float) -> np.ndarray:
     """(k,) the distance (m) the control points and the repair aim for from each obstacle:
-    ``extra`` m beyond the clearance from those the path must keep the clearance from
-    (not touched, not struck) farther than speed_margin_end from E, the need elsewhere."""
-    far = np.hypot(obs[:, 0] - E[0], obs[:, 1] - E[1]) > cfg.speed_margin_end
+    ``extra`` m beyond the clearance R from those the path must keep R from (not touched,
+    not struck) and farther than ``end`` m from E; their need elsewhere."""
+    far = np.hypot(obs[:, 0] - E[0], obs[:, 1] - E[1]) > end
     return np.where((need == R) & ~struck & far, R + extra, need)
 
 
