@@ -83,7 +83,8 @@ class BezierConfig(ClearanceConfig):
     the clearance and no more, a fast robot brushed robots that moved (about a quarter of
     the strike suite's contacts, 15 of 55 in 600 scenes): on 2000 fresh strike scenes
     under `real` (seeds 2000-2999, both families) contacts fell from 0.064 / 0.071 a
-    trial (bezier_like / bezier) to 0.047 / 0.049 at 0.04 s, success alike (README,
+    trial (bezier_like / bezier) to 0.047 / 0.049 at 0.04 s (7600 scenes in five samples:
+    0.076 / 0.075 to 0.060 / 0.058), ok@30° about half a point lower (README,
     "Benchmarks").
     """
 
