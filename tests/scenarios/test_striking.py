@@ -164,12 +164,14 @@ def test_on_the_strike_suite_the_bezier_planner_hits_where_it_aims(strikes):
     valid = [r for r in strikes["bezier_like"] if r.outcome != "void"]
     p30 = wilson(sum(r.success(30) for r in valid), len(valid))[0]
     p15 = wilson(sum(r.success(15) for r in valid), len(valid))[0]
-    # measured on these 120 scenes (118 valid): 0.88 within 30°, 0.77 within 15°, 0.008
-    # contacts per trial (200 a family in scripts/bench_strike.py: 0.90 and 0.81); the
-    # bounds leave about two standard errors of the sample
+    # measured on these 120 scenes (118 valid): 108 within 30°, 99 within 15°, 0.051
+    # contacts per trial (6; before the speed margin 105, 94 and 0.025: these first
+    # scenes are kind to the code they were tuned on, and over thousands of fresh ones
+    # the contacts are ~0.06 a trial, README "Benchmarks"); the bounds leave about two
+    # standard errors of the sample (for contacts sqrt(6)/118 = 0.02)
     assert p30 >= 0.80, p30
     assert p15 >= 0.70, p15
-    assert sum(r.contacts for r in valid) / len(valid) <= 0.06
+    assert sum(r.contacts for r in valid) / len(valid) <= 0.09
     assert all(r.outcome in ("hit", "off_angle", "timeout", "stalled") for r in valid)
 
 
@@ -181,10 +183,11 @@ def test_the_bezier_planner_beats_the_univector_baseline_on_the_same_scenes(stri
 def test_on_the_strike_suite_under_real_the_bezier_planner_still_hits_where_it_aims():
     """The suite's bounds under the real preset (camera, estimator, radio, torque-limited
     motors, robots of their own that the striker calibrates as it drives), on half the
-    scenes to keep the time down. Measured on these 60: 55 within 30°, 0.05 contacts a
-    trial (52 and 0.07 before the trial's senses were primed; 52 without the calibration,
-    54 calibrated from nothing as it drives: on 60 scenes these differ by chance;
-    bench_strike.py shows the effects on 800); the bound leaves about two standard errors."""
+    scenes to keep the time down. Measured on these 60: 55 within 30°, 0.10 contacts a
+    trial (55 and 0.05 before the speed margin; 52 and 0.07 before the trial's senses
+    were primed; 52 without the calibration, 54 calibrated from nothing as it drives: on
+    60 scenes these differ by chance; bench_strike.py shows the effects on thousands);
+    the success bound leaves about two standard errors."""
     runner = StrikeRunner("bezier_like", league=LEAGUE, preset="real")
     results = [runner.run(s) for f in ("open", "wall") for s in strike_scenes(SUITE // 2, f)]
     valid = [r for r in results if r.outcome != "void"]
