@@ -75,8 +75,8 @@ class BezierConfig(ClearanceConfig):
     instead of 0.036-0.043, success alike), but a team whose robots all back out of
     every robot they brush lost its matches (bezier_like against straight, seeds 0-4 in
     both colours: -13 goals in 9 games); the team backs a stalled robot off by itself.
-    A robot moving at v m/s places and repairs its curve for speed_margin·|v| more than
-    the clearance (speed_margin in seconds; at most speed_margin_max m) from the robots it
+    A robot moving at v m/s has its curve repaired for speed_margin·|v| more than the
+    clearance (speed_margin in seconds; at most speed_margin_max m) from the robots it
     passes farther than speed_margin_end from E (:func:`aimed`); the clearance report is
     not changed by it, so a path that keeps less is still clear and driven at speed, and
     round the ball, where the approach is tight, the clearance alone holds. Passing at
@@ -409,7 +409,7 @@ def plan_one(
 
 
 def aimed(need, struck, obs, E, R: float, extra: float, end: float) -> np.ndarray:
-    """(k,) the distance (m) the control points and the repair aim for from each obstacle:
+    """(k,) the distance (m) the repair aims for from each obstacle (centre to centre):
     ``extra`` m beyond the clearance R from those the path must keep R from (not touched,
     not struck) and farther than ``end`` m from E; their need elsewhere."""
     far = np.hypot(obs[:, 0] - E[0], obs[:, 1] - E[1]) > end
