@@ -514,9 +514,11 @@ def _plan_rows(
             n_tail += 1
         _required(ob, k, x0, y0, R, fp[F_MARGIN], need)
         extra = min(fp[F_SPEED_MARGIN] * abs(v), fp[F_SPEED_MARGIN_MAX])
-        for j in range(k):  # bezier_planner.aimed
-            far = math.hypot(ob[j, 0] - ex, ob[j, 1] - ey) > fp[F_SPEED_MARGIN_END]
-            aim[j] = R + extra if need[j] == R and not struck[j] and far else need[j]
+        for j in range(k):  # bezier_planner.aimed (at rest, or at 0, the need itself)
+            aim[j] = need[j]
+            plain = extra == 0.0 or need[j] != R or struck[j]  # (then no hypot to take)
+            if not plain and math.hypot(ob[j, 0] - ex, ob[j, 1] - ey) > fp[F_SPEED_MARGIN_END]:
+                aim[j] = R + extra
         free_start = abs(v) < fp[F_FREE_START]
 
         # --- obstacles near the way
