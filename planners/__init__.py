@@ -8,6 +8,7 @@ from .base import ClearanceConfig, Planner
 from .bezier_planner import BezierLikePlanner, BezierPlanner
 from .controller import ControllerConfig, WheelSpeedController
 from .field import Field
+from .guard import CommandGuard, GuardConfig
 from .joint import plan_together
 from .kinematics import body_velocity, wheel_speeds
 from .path import Path, PathBatch
@@ -18,8 +19,10 @@ __all__ = [
     "BezierLikePlanner",
     "BezierPlanner",
     "ClearanceConfig",
+    "CommandGuard",
     "ControllerConfig",
     "Field",
+    "GuardConfig",
     "Path",
     "PathBatch",
     "Planner",
