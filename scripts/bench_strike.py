@@ -55,10 +55,11 @@ _RUNNERS: dict[tuple[str, str, bool], StrikeRunner] = {}
 
 
 def _run(job):
-    spec, family, seed, preset, warm = job
+    spec, family, seed, preset, warm, guard = job
     runner = _RUNNERS.get((spec.label, preset, warm))
     if runner is None:
-        runner = StrikeRunner(spec.name, spec.kwargs, preset=preset, warm=warm)
+        off = None if guard else {"horizon": 0.0}
+        runner = StrikeRunner(spec.name, spec.kwargs, preset=preset, warm=warm, guard=off)
         _RUNNERS[(spec.label, preset, warm)] = runner
     scene = strike_scenes(1, family, first_seed=seed)[0]
     # a result is named by its configuration: two of one planner are two rows
@@ -98,6 +99,12 @@ def main() -> None:
         help="under a preset that calibrates the robots: start each trial's fit from nothing "
         "(default: the robot is first calibrated as in a match, 3 s of the calibration drive)",
     )
+    ap.add_argument(
+        "--no-guard",
+        action="store_true",
+        help="drive without the command guard (planners.guard): the planner and the "
+        "controller alone, as before the guard",
+    )
     ap.add_argument("--breakdown", action="store_true", help="ok@30° per kind of scene")
     ap.add_argument("--failures", help="write the trials that failed at 30° to this CSV")
     args = ap.parse_args()
@@ -108,13 +115,14 @@ def main() -> None:
     names = [spec.label for spec in specs]
     families = [f.strip() for f in args.families.split(",") if f.strip()]
     jobs = [
-        (n, f, s, args.preset, not args.cold)
+        (n, f, s, args.preset, not args.cold, not args.no_guard)
         for n in specs
         for f in families
         for s in range(args.first_seed, args.first_seed + args.trials)
     ]
     print(
-        f"preset: {args.preset}; kernels: {accel.describe()}; {len(jobs)} trials on "
+        f"preset: {args.preset}; guard: {'off' if args.no_guard else 'on'}; "
+        f"kernels: {accel.describe()}; {len(jobs)} trials on "
         f"{args.workers} worker(s)"
     )
     t0 = time.perf_counter()

@@ -155,6 +155,7 @@ class Match:
                 strike_config(world.league),
                 roles=self._roles.get(t),
                 free_ball_distance=world.league.rules.free_ball_robot_distance_cm / 100,
+                guard=base.get("guard"),
             )
             for t in TEAMS
         }
@@ -332,9 +333,9 @@ class Match:
             plan_teams([teams[t] for t in stepwise], plans)  # in as few calls as possible
         t3 = clock()
         if plans:
-            wheels.update(
-                zip(stepwise, drive(self.controller, plans, world.control_dt), strict=True)
-            )
+            driven = drive(self.controller, plans, world.control_dt)
+            for t, plan, w in zip(stepwise, plans, driven, strict=True):
+                wheels[t] = teams[t].guard(w, *split[t], balls[t], sides[t], plan.run_in, plan.keep)
         t4 = clock()
         setpoints = np.zeros((n_all, 2))
         for t, o in (("blue", 0), ("yellow", nb)):

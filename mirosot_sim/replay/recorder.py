@@ -82,7 +82,9 @@ def match_meta(match) -> dict[str, Any]:
         "team_sizes": dict(world.team_sizes),
         "seed": match.seed,
         "planners": dict(match.planners),
-        "planner_params": {k: v for k, v in params.items() if k in used or k == "controller"},
+        "planner_params": {
+            k: v for k, v in params.items() if k in used or k in ("controller", "guard")
+        },
         **({"team_params": match.team_params} if match.team_params else {}),
         "control_dt": world.control_dt,
         "start_frame": world.frame,

@@ -4,9 +4,10 @@ Every frame the striker follows the documented call sequence (``planners.strike`
 ``strike_goal`` → ``planner.plan`` (the other robots as obstacles, the ball it plays, the
 run-in, the last face, the robots contesting the ball that it may push, by the team's
 rule: ``mirosot_sim.team.striking.contesting``; the others are all opponents) →
-``controller.command`` with the strike speed → the world's wheels. The other robots
-stand or wander under random wheel commands. A trial ends at the striker's
-first touch of the ball (judged when the ball leaves its face), when another robot
+``controller.command`` with the strike speed → the command guard (``planners.guard``,
+against the other robots but those it may push, as the team's) → the world's wheels.
+The other robots stand or wander under random wheel commands. A trial ends at the
+striker's first touch of the ball (judged when the ball leaves its face), when another robot
 touches the ball first (void), when the striker stalls, or at the time limit.
 
 Under a preset other than ``ideal`` the striker's software sees what a team's does: its
@@ -38,7 +39,14 @@ from mirosot_sim.team.calibration import WheelCalibration, calibration_drive
 from mirosot_sim.team.perception import DriveModel, Perception
 from mirosot_sim.team.striking import FIELD_MARGIN, contesting, strike_config
 from mirosot_sim.vision import Camera
-from planners import Path, StrikeConfig, WheelSpeedController, get_planner, strike_goal
+from planners import (
+    CommandGuard,
+    Path,
+    StrikeConfig,
+    WheelSpeedController,
+    get_planner,
+    strike_goal,
+)
 from planners.controller import ControllerConfig
 
 OUTCOMES = ("hit", "off_angle", "timeout", "stalled", "void")
@@ -84,6 +92,7 @@ class StrikeRunner:
     trial's first frame instead (a robot calibrated only as it drives to the ball).
     Under a preset with a camera, each trial starts with the striker's camera, estimator
     and radio as ``PRIME_SECONDS`` of the scene's past left them (:meth:`_prime`).
+    ``guard``: overrides of the command guard's parameters (``{"horizon": 0}``: none).
     """
 
     def __init__(
@@ -95,6 +104,7 @@ class StrikeRunner:
         strike: StrikeConfig | None = None,
         preset: str | None = None,
         warm: bool = True,
+        guard: dict | None = None,
     ) -> None:
         self.league = league if isinstance(league, LeagueConfig) else load_league(league)
         self.warm = warm
@@ -120,6 +130,7 @@ class StrikeRunner:
             + (delay * world.control_dt if pre.vision.velocities == "exact" else 0.0),
         )
         self._estimated = pre.vision.velocities == "estimated"
+        self.guard = CommandGuard.for_robot(spec, **(guard or {}))  # as the team's
         m = self.league.match  # the camera's noise (m, rad)
         self._noise = (m.vision_noise_mm / 1000.0, math.radians(m.vision_noise_deg))
         self._delay = delay
@@ -216,6 +227,14 @@ class StrikeRunner:
             if radio is not None:
                 radio.send(sent)
 
+    def _guarded(self, left: float, right: float, seen: np.ndarray, push: list[int]):
+        """The striker's set-points through the command guard, as the team's
+        (``Team.guard``): against every other robot but those it may push at the ball."""
+        others = seen[1:]
+        if push:
+            others = np.delete(others, push, axis=0)
+        return self.guard.command((left, right), seen[0], others)
+
     def run(self, scene: StrikeScene) -> StrikeResult:
         """Play one scene: the strike's outcome."""
         return self.measure(scene)[0]
@@ -269,6 +288,7 @@ class StrikeRunner:
                 t0 = time.perf_counter()
                 with tracker.plan_timer():
                     goal, run_in, speed = strike_goal(start, ball, scene.aim, self.strike)
+                    push = contesting(ball[0], ball[1], seen[1:].tolist(), 1, pitch)
                     path = self.planner.plan(
                         start,
                         goal,
@@ -276,11 +296,12 @@ class StrikeRunner:
                         ball=ball[:2],
                         run_in=run_in,
                         face=face,
-                        push=contesting(ball[0], ball[1], seen[1:].tolist(), 1, pitch),
+                        push=push,
                     )
                     left, right = self.controller.command(
                         path, start[:3], start[3], speed, dt, r[5]
                     )
+                    left, right = self._guarded(left, right, seen, push)
                 plan_s += time.perf_counter() - t0
                 replans += 1
                 face = path.face

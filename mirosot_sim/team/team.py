@@ -26,6 +26,8 @@ from planners import (
 )
 from planners.base import Request
 from planners.bezier_planner import BezierPlanner, _lams
+from planners.field import keep_out_box
+from planners.guard import GuardConfig, guard_wheels
 
 
 @dataclass
@@ -54,6 +56,7 @@ class TeamPlan:
     arrive: np.ndarray | None = None  # (n,) arrival speeds, m/s
     run_in: np.ndarray | None = None  # (n,) run-in lengths, m (strikes)
     omega: np.ndarray | None = None  # (n,) measured yaw rates, rad/s
+    keep: np.ndarray | None = None  # (n,) the side of each robot's keep-out box (0: none)
 
     @property
     def paths(self) -> list[np.ndarray]:
@@ -97,9 +100,12 @@ class Team:
         strike: StrikeConfig | None = None,
         roles: Sequence[Role] | None = None,
         free_ball_distance: float = 0.25,
+        guard: dict | None = None,
     ):
         """``free_ball_distance``: Law 13's distance (m) of the robots from a free ball's
-        spot, kept by those that wait while it is taken."""
+        spot, kept by those that wait while it is taken; ``guard``: overrides of the
+        command guard's parameters (``planners.guard.GuardConfig``; ``{"horizon": 0}``
+        turns it off)."""
         self.name, self.n = name, n
         self.free_ball_distance = free_ball_distance
         self.planner_names = planner_names(planners, n, name)
@@ -119,6 +125,11 @@ class Team:
             max_accel=robot.max_accel,
         )
         self.controller = WheelSpeedController(**ctrl)
+        self.guard_config = GuardConfig.for_robot(robot, **(guard or {}))
+        self._guard_vector = self.guard_config.vector()
+        # the keep-out box the planners keep the field robots out of (front, half width)
+        groups = list(self._groups.values())
+        self._keep_out = keep_out_box(groups[0][0].config, 1)[1:] if groups else (math.inf, 0.0)
         self.roles = RoleKeeper(n, fixed=None if roles is None else list(roles))
         self.tactics = Tactics(
             pitch, robot.radius, ball_radius, ball_rolling_resistance, robot.max_speed, strike
@@ -405,7 +416,8 @@ class Team:
             if self.n == 0:
                 return plan, np.zeros((0, 2))
             plan_teams([self], [plan])
-            return plan, drive(self.controller, [plan], dt)[0]
+            wheels = drive(self.controller, [plan], dt)[0]
+            return plan, self.guard(wheels, own, others, ball, side, plan.run_in, plan.keep)
         self.game = game
         fk, planner, (fp, ip, M, N, rows, stacks, values), cfp, top, bk = self._fused
         as_batch, batch_buffers = bk.as_batch, bk.batch_buffers
@@ -421,6 +433,7 @@ class Team:
             self._back_to, -1 if rk.striker is None else rk.striker, idx, poses,
             self._faces, rows, stacks, fp, ip, cfp, top, float(dt), *out, wheels,
         )  # fmt: skip
+        self.guard(wheels, own, others, ball, side, run_in, keep)
         clock = self.clock
         clock.seconds += time.perf_counter() - t0
         clock.replans += n
@@ -435,6 +448,7 @@ class Team:
             arrive=arrive,
             run_in=run_in,
             omega=own[:, 5].copy(),
+            keep=keep,
         )
         self.last = plan
         return plan, wheels
@@ -467,6 +481,7 @@ class Team:
             arrive=arrive,
             run_in=run_in,
             omega=own[:, 5].copy(),
+            keep=keep,
             requests=requests,
         )
 
@@ -482,7 +497,51 @@ class Team:
         """(n, 2) wheel set-points [left, right] rad/s: :meth:`plan`, then the controller."""
         if self.n == 0:
             return np.zeros((0, 2))
-        return drive(self.controller, [self.plan(own, others, ball, side)], dt)[0]
+        plan = self.plan(own, others, ball, side)
+        wheels = drive(self.controller, [plan], dt)[0]
+        return self.guard(wheels, own, others, ball, side, plan.run_in, plan.keep)
+
+    def guard(
+        self,
+        wheels: np.ndarray,
+        own: np.ndarray,
+        others: np.ndarray,
+        ball: np.ndarray,
+        side: int,
+        run_in: np.ndarray | None,
+        keep: np.ndarray | None,
+    ) -> np.ndarray:
+        """The team's set-points ``wheels`` (n, 2) rad/s, changed in place by the command
+        guard (``planners.guard``) where they would drive a robot into another within its
+        horizon: every robot against every other (rows x, y, θ, vx, vy, ω), except that a
+        robot striking (``run_in`` > 0 m) may push the opponents contesting the ball, as
+        its path may (:meth:`_contest`); what the guard commands instead never takes a
+        robot into the keep-out box its planner keeps it out of (``keep`` (n,): the box's
+        side, 0 for none, as planned)."""
+        cfg = self.guard_config
+        if not cfg.on or self.n == 0:
+            return wheels
+        striking = np.zeros(self.n) if run_in is None else run_in
+        boxes = np.zeros(self.n, dtype=np.intp) if keep is None else keep
+        front, half = self._keep_out
+        if accel.enabled():
+            from planners.guard_kernel import guard_team
+
+            pitch = self._pitch
+            guard_team(
+                self._guard_vector, wheels, own, others, ball, striking, boxes, float(side),
+                self.CONTEST, pitch.half_length - pitch.goal_area_depth,
+                pitch.goal_area_half_width, front, half,
+            )  # fmt: skip
+            return wheels
+        rows, opp = own.tolist(), others.tolist()
+        near = set(contesting(ball[0], ball[1], opp, -side, self._pitch, self.CONTEST))
+        for i in range(self.n):
+            bodies = [r for j, r in enumerate(rows) if j != i]
+            bodies += [r for j, r in enumerate(opp) if not (striking[i] > 0.0 and j in near)]
+            box = (float(boxes[i]), front, half)
+            wheels[i] = guard_wheels(cfg, wheels[i], rows[i], bodies, box)
+        return wheels
 
 
 _ROLES = tuple(Role)  # by value

@@ -78,7 +78,7 @@ def test_the_header_is_versioned_json_and_the_arrays_load_without_pickle(replay_
     m = header
     assert m["league"]["name"] == "small" and m["league"]["pitch"]["width_cm"] == 150.0
     assert m["seed"] == 4 and m["planners"] == {"blue": "bezier_like", "yellow": "bezier"}
-    assert set(m["planner_params"]) == {"bezier_like", "bezier", "controller"}
+    assert set(m["planner_params"]) == {"bezier_like", "bezier", "controller", "guard"}
     assert {"mirosot-sim", "numpy", "pymunk", "numba", "python"} <= set(m["versions"])
     assert m["code"]["planners"] in ("compiled", "numpy") and m["platform"]["machine"]
     assert m["events"][0] == {**replay.events[0], "row": 0}

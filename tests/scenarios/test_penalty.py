@@ -40,15 +40,17 @@ def test_penalty_award_names_a_bad_team():
 
 
 def test_a_bezier_striker_scores_most_penalties_past_the_side_the_keeper_leaves(pitch):
-    """12 seeded penalties, the keeper within 6 cm of its goal's centre: at least 8 are
-    goals (measured 34 of 40 on seeds 0-39; aimed at the goal's centre, as before the
-    penalty aim, 0 of 40), and every goal with the keeper clearly off-centre goes in on
-    the other side of the mouth."""
+    """12 seeded penalties, the keeper within 6 cm of its goal's centre: at least 8 kicks
+    score within 3 s (measured 34 of 40 on seeds 0-39; aimed at the goal's centre, as
+    before the penalty aim, 0 of 40; 10 of these 12), and every one with the keeper
+    clearly off-centre goes in on the other side of the mouth."""
     results = [penalty_kick("bezier_like", "straight", seed) for seed in range(12)]
     goals = [r for r in results if r.scored]
-    assert len(goals) >= 8, [r.to_dict() for r in results]
-    for r in goals:
-        assert abs(r.goal_y) < pitch.goal_half_width and r.time_s < 3.0
+    # the kick's own goals (a kick that misses may be followed by a goal in play)
+    kicks = [r for r in goals if r.time_s < 3.0]
+    assert len(kicks) >= 8, [r.to_dict() for r in results]
+    for r in kicks:
+        assert abs(r.goal_y) < pitch.goal_half_width
         if abs(r.keeper_y) > 0.02:
             assert r.goal_y * r.keeper_y < 0, r.to_dict()
     assert all(math.isnan(r.goal_y) for r in results if not r.scored)
