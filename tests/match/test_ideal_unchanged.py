@@ -8,8 +8,9 @@ made to raise: none of them runs under the ideal preset; the match's re-made aga
 path near its goal may no longer pass through the ball from its far side, branch hit, and
 for the keeper on its goal line, mirosot_sim.team.keeper, branch keep; and when the
 Bézier paths' margin went from 4.5 cm to none, on an AMD EPYC only: the AVX-512
-digests of before were dropped, as no machine here has AVX-512 to re-make them); and
-when the Bézier paths took room to spare at speed (``speed_margin``).
+digests of before were dropped, as no machine here then had AVX-512 to re-make them); and
+when the Bézier paths took room to spare at speed (``speed_margin``); and when the command
+guard (planners.guard) was added, on an AMD EPYC with AVX-512, both kinds (below).
 
 A change that is meant to alter play (team play, physics) changes these digests too:
 re-make them with ``python tests/match/test_ideal_unchanged.py`` on the code whose play
@@ -21,7 +22,10 @@ between them (the world's digest does not: chipmunk is plain C). The same commit
 (b4631a0) gave one match digest on an Intel Xeon with AVX-512 and another on an AMD
 EPYC with AVX2 and no AVX-512. Each machine kind's reference is kept: a digest matching
 none of them is a change of play, or a new kind of machine (then re-make the digests on
-it at a commit whose play is the reference, and add them).
+it at a commit whose play is the reference, and add them). An AVX-512 machine gives the
+AVX2 digests too when numpy's and numba's AVX-512 code is turned off:
+``NPY_DISABLE_CPU_FEATURES=X86_V4 NUMBA_CPU_NAME=znver3 NUMBA_CACHE_DIR=<empty dir>``
+(checked: so set, da2511d gave its AVX2 digests on an AVX-512 EPYC).
 """
 
 from __future__ import annotations
@@ -40,11 +44,17 @@ from mirosot_sim.state import TEAMS
 DIGESTS = {
     "compiled": (
         "2f5926071e3e7a475fa85992a63019f17e15b0ecd4e0f8ae8702e86e9160e25f",
-        ("a2fedb0fbe7b5c12007887884530d35d67dce3b5503cd80cc1cef66738cf8738",),  # AVX2
+        (
+            "20c21db879b240bf56900569408c2dcac454ddf0b07a1cf386d3b80120a6b91b",  # AVX2
+            "7ce958229da96da4274df84e0c34cf728c1a743157ba6aed3d2eb5904ab0ea83",  # AVX-512
+        ),
     ),
     "numpy": (
         "4710f2d1f258db1070529b3cb76ced24fcc09ef25f1ab794b8e0a6838d019712",
-        ("e64349ed6c678564739bf1150f13eebbedaa317ed6531e693c41338076f5ea01",),  # AVX2
+        (
+            "1446ae7d16fbb0738c045a7f277a60ec50c8f7ee2e1e06258fb408082d42de79",  # AVX2
+            "1f78cd602c5d5a241a8375fdc28fde0d43d03894bb4fbe52a2a322ac194a503f",  # AVX-512
+        ),
     ),
 }
 
@@ -96,4 +106,8 @@ def test_an_ideal_match_plays_bit_for_bit_as_before():
 
 
 if __name__ == "__main__":
-    print(_code(), world_digest(load_league("middle")), match_digest(load_league("small")))
+    print(
+        _code(),
+        world_digest(with_preset(load_league("middle"), "ideal")),
+        match_digest(with_preset(load_league("small"), "ideal")),
+    )
