@@ -11,7 +11,7 @@ time per replan and the count of each failure.
     python scripts/bench_strike.py [--planners bezier_like,univector:margin=0.0]
                                    [--trials 200] [--families open,wall] [--workers 2]
                                    [--preset ideal|real] [--cold] [--breakdown]
-                                   [--failures F.csv]
+                                   [--failures F.csv] [--no-guard]
 
 ``--planners``: names, or configurations as the tournament takes them (NAME:KEY=VALUE,
 each its own row); an unknown planner or parameter exits 2 before any trial runs.
@@ -20,6 +20,9 @@ each its own row); an unknown planner or parameter exits 2 before any trial runs
 end wall or in a corner; how many other robots), to see where a planner loses.
 ``--failures F.csv``: every trial that did not succeed at 30° (planner, family, seed,
 outcome, angle), to replay one by its seed.
+
+``--no-guard``: the striker's commands skip the command guard (planners.guard), to
+measure what it changes.
 
 ``--preset real``: the striker sees through its camera and estimator and drives through
 the radio's delay and the torque-limited motors of a robot of its own (README: presets),
