@@ -4,10 +4,11 @@ Three full matches (2 x 5 min, middle league, bezier_like against bezier). The b
 set from five other seeded matches measured with ``scripts/bench_match.py --seeds
 1,2,3,4,5`` (README, Benchmarks), with room for the spread between seeds; each is per
 10 minutes of play, so the tests read the same as the benchmark's table. The same bounds
-hold under the ``real`` preset (measured on these seeds: no penalty kick or separation,
-159 own-team and 327 opponent contacts per 10 minutes, at most 0.9 s in a row in the own
-goal area; ``bench_match.py --preset real``, seeds 1-5: 0.6 penalty kicks, 0.4
-separations, 140 and 323 contacts).
+hold under the ``real`` preset. Measured with the command guard (planners.guard), seeds
+1-5, per 10 minutes: ideal 0 penalty kicks, 1.0 separations, 9.6 own-team and 106
+opponent contacts; real 0.2, 0.2, 11.0 and 141 (before the guard: 0.4 / 0.8 penalty
+kicks, 1.0 / 0.4 separations, 125 / 124 own-team and 304 / 312 opponent contacts). On
+these three seeds: ideal 0, 0.33, 14.7 and 110; real 0, 0.33, 12.0 and 126.
 """
 
 from __future__ import annotations
@@ -89,32 +90,31 @@ def test_the_matches_are_full_time(full_matches):
 
 
 def test_penalty_kicks_are_rare(full_matches):
-    # measured: 0.0 a match over seeds 1-5; a real team concedes one now and then
+    # measured: 0 (ideal), 0.2 (real) a match over seeds 1-5; a real team concedes one now and then
     rate = per_10(full_matches, "penalties_conceded")
     print("penalty kicks per 10 min:", rate)
     assert rate <= 1.0
 
 
 def test_separations_are_few(full_matches):
-    # measured: 1.6 a match (the old team: 34 in one match)
+    # measured: 0.2-1.0 a match (the old team: 34 in one match)
     rate = per_10(full_matches, "separations")
     print("separations per 10 min:", rate)
-    assert rate <= 5.0
+    assert rate <= 3.0
 
 
-def test_robot_contacts_stay_below_the_old_teams(full_matches):
-    """Team mates keep off each other: at most half the own-team contact episodes of the
-    team before this work (a293fcf: 374 per 10 minutes, seeds 1-5, counted as the
-    statistic counts them). Opponents meet contesting the ball: with the Bézier paths'
-    clearance at the bounding circles (README, "Matches") 317 opponent episodes per 10
-    minutes on these seeds, 183 at a 4.5 cm margin, 248 for two straight teams (which never
-    steer round a robot); at most 400, and all of them fewer than the old team's 684."""
+def test_robot_contacts_stay_few(full_matches):
+    """Robots keep off each other: the command guard (planners.guard) turns, slows or backs
+    off a robot whose next 0.12 s would sweep its square into another's. Measured 9.6-14.7
+    own-team and 106-141 opponent episodes per 10 minutes (above); at most 40 and 220,
+    where the team before the guard had 124-151 and 304-337 (and the team before the
+    team-play work, a293fcf, 374 own-team and 684 in all, counted as the statistic
+    counts them)."""
     own = per_10(full_matches, "own_contacts")
     opp = per_10(full_matches, "opponent_contacts")
     print("contacts per 10 min: own-team", own, "opponent", opp)
-    assert own <= 374 / 2
-    assert opp <= 400
-    assert own + opp < 684
+    assert own <= 40
+    assert opp <= 220
 
 
 def test_field_robots_stay_out_of_their_own_goal_area(full_matches):
