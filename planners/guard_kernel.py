@@ -129,7 +129,8 @@ def guard_row(gp, wheels, me, bodies, skip, box):
 
 @_jit
 def guard_team(
-    gp, wheels, own, others, ball, run_in, keep, side, contest, line, half_width, front, half
+    gp, wheels, own, others, ball, run_in, keep, free, side, contest, line, half_width, front,
+    half,
 ):  # fmt: skip
     """Every robot of a team (own (n, 6) rows, wheels (n, 2) changed in place) guarded
     against the other robots (its team mates, then ``others`` (m, 6)), except, for a robot
@@ -137,7 +138,7 @@ def guard_team(
     decides it (within ``contest`` m of it, not in the goal area attacked: ``line`` m from
     the centre line, ``half_width`` m; ``side`` the team's end, ±1); ``keep`` (n,) the
     side of the keep-out box each robot keeps out of (0: none), ``front`` and ``half`` m
-    its front line and half width."""
+    its front line and half width; ``free`` (n,) robots not guarded at all."""
     n, m = own.shape[0], others.shape[0]
     if gp[G_HORIZON] <= 0.0 or n == 0:
         return
@@ -162,6 +163,8 @@ def guard_team(
     box = np.empty(3)
     box[1], box[2] = front, half
     for i in range(n):
+        if free[i]:
+            continue
         for j in range(n + m):
             skip[j] = j == i or (j >= n and run_in[i] > 0.0 and near[j - n])
         box[0] = float(keep[i])

@@ -156,6 +156,7 @@ class Match:
                 roles=self._roles.get(t),
                 free_ball_distance=world.league.rules.free_ball_robot_distance_cm / 100,
                 guard=base.get("guard"),
+                penalty_area_max=world.league.rules.penalty_area_max_defenders,
             )
             for t in TEAMS
         }

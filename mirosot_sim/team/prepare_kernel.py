@@ -81,10 +81,13 @@ S_ROLE, S_STALLED, S_BACKING, S_FLIPPED = range(4)
     T_BESIDE,
     T_STEP_OUT,
     T_PENALTY_Y,
+    T_PA_ARC_D,
+    T_PA_ARC_HW,
+    T_CROWD,
     T_AIM_AT,
     T_STRIKE_AT,
     T_LEN,
-) = range(41)
+) = range(44)
 
 HALF_PI = math.pi / 2
 TWO_PI = 2.0 * math.pi
@@ -121,6 +124,8 @@ def team_params(team) -> np.ndarray:
     head[T_CONTEST] = team.CONTEST
     head[T_BESIDE], head[T_STEP_OUT] = keeper.BESIDE, keeper.STEP_OUT
     head[T_PENALTY_Y] = p.goal_half_width - restarts.PENALTY_POST_GAP
+    head[T_PA_ARC_D], head[T_PA_ARC_HW] = p.penalty_arc_depth, p.penalty_arc_half_width
+    head[T_CROWD] = tac.crowd_limit
     head[T_AIM_AT], head[T_STRIKE_AT] = T_LEN, T_LEN + len(ap)
     out = np.concatenate([head, ap, cp])
     out.flags.writeable = False
@@ -203,6 +208,36 @@ def _assign(cost, depth, codes, striker, n, tp):
     for k in range((n - 1) // 2):
         codes[order[k]] = DEFENDER
     return cur
+
+
+@_jit
+def _in_penalty_area(u, y, tp, grow):
+    """tactics.in_penalty_area on the team's vector."""
+    front = tp[T_HL] - tp[T_PA_DEPTH]
+    if u >= front - grow:
+        return abs(y) <= tp[T_PA_HW] + grow
+    arc_d, arc_w = tp[T_PA_ARC_D], tp[T_PA_ARC_HW]
+    if arc_d <= 0.0 or arc_w <= 0.0:
+        return False
+    a, b = (front - u) / (arc_d + grow), y / (arc_w + grow)
+    return a * a + b * b <= 1.0
+
+
+@_jit
+def free_robots(own, keep, side, tp, front, half, out):
+    """tactics.must_leave into ``out`` (n,) bool."""
+    n = own.shape[0]
+    total = 0
+    for i in range(n):
+        inside = _in_penalty_area(side * own[i, 0], own[i, 1], tp, 0.01)  # CROWD_COUNT_GROW
+        out[i] = inside
+        total += 1 if inside else 0
+    crowded = total > tp[T_CROWD]
+    for i in range(n):
+        k = keep[i]
+        field = k != 0
+        in_box = field and k * own[i, 0] > front and abs(own[i, 1]) < half
+        out[i] = in_box or (field and crowded and out[i])
 
 
 @_jit

@@ -182,8 +182,11 @@ class Tactics:
         ball_rolling_resistance: float,
         top_speed: float,
         strike: StrikeConfig | None = None,
+        crowd_limit: int = 3,
     ):
+        """``crowd_limit``: the most of a team the laws allow in its own penalty area."""
         self.pitch = pitch
+        self.crowd_limit = crowd_limit
         self.strike = strike or StrikeConfig()
         self.margin = robot_radius + 0.01
         self.ball_radius = ball_radius
@@ -277,6 +280,10 @@ class Tactics:
             run_in.append(0.0)
         return goals, arrive, run_in
 
+    # a robot's centre counts as in its penalty area from this far (m) out (the camera's
+    # noise): tactics.must_leave
+    CROWD_COUNT_GROW = 0.01
+
     # defenders stand this far (m) outside the penalty area's line, ...
     DEFENCE_OUTSIDE = 0.02
     # ... this far apart along it when there are two
@@ -352,3 +359,48 @@ class Tactics:
         return p.half_length > x * side > p.half_length - p.penalty_area_depth and abs(y) < (
             p.penalty_area_half_width
         )
+
+
+def in_penalty_area(
+    u: float,
+    y: float,
+    front: float,
+    half_width: float,
+    arc_depth: float,
+    arc_half: float,
+    grow: float,
+) -> bool:
+    """Whether a centre ``u`` m towards its own goal from the centre line (and ``y`` m
+    across) is in the penalty area (rectangle from ``front``, arc, goal) grown by ``grow``
+    m, as the referee counts it."""
+    if u >= front - grow:
+        return abs(y) <= half_width + grow
+    if arc_depth <= 0.0 or arc_half <= 0.0:
+        return False
+    a, b = (front - u) / (arc_depth + grow), y / (arc_half + grow)
+    return a * a + b * b <= 1.0
+
+
+def must_leave(
+    rows, keep, side: int, pitch: Pitch, limit: int, front: float, half: float
+) -> list[bool]:
+    """The robots the command guard must not hold where they stand (rows x, y, ...;
+    ``keep`` the side of each one's keep-out box, 0 for the keeper): a field robot in its
+    own goal area's keep-out box (``front``, ``half`` m), or in its own penalty area while
+    more of the team than ``limit`` stand in it. Staying there is a penalty kick, so each
+    drives out as its path says, pushing through whoever is in the way if it must."""
+    area = (
+        pitch.half_length - pitch.penalty_area_depth,
+        pitch.penalty_area_half_width,
+        pitch.penalty_arc_depth,
+        pitch.penalty_arc_half_width,
+    )
+    grow = Tactics.CROWD_COUNT_GROW
+    inside = [in_penalty_area(side * r[0], r[1], *area, grow) for r in rows]
+    crowded = sum(inside) > limit
+    out = []
+    for r, k, pen in zip(rows, keep, inside, strict=True):
+        field = k != 0
+        in_box = field and k * r[0] > front and abs(r[1]) < half
+        out.append(bool(in_box or (field and crowded and pen)))
+    return out

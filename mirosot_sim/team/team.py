@@ -15,7 +15,7 @@ from mirosot_sim.state import GameState
 from mirosot_sim.team.restarts import hold, penalty_aim
 from mirosot_sim.team.roles import Role, RoleKeeper, time_to_ball
 from mirosot_sim.team.striking import CONTEST, FIELD_MARGIN, contesting
-from mirosot_sim.team.tactics import Tactics
+from mirosot_sim.team.tactics import Tactics, must_leave
 from planners import (
     StrikeConfig,
     WheelSpeedController,
@@ -101,11 +101,13 @@ class Team:
         roles: Sequence[Role] | None = None,
         free_ball_distance: float = 0.25,
         guard: dict | None = None,
+        penalty_area_max: int = 3,
     ):
         """``free_ball_distance``: Law 13's distance (m) of the robots from a free ball's
         spot, kept by those that wait while it is taken; ``guard``: overrides of the
         command guard's parameters (``planners.guard.GuardConfig``; ``{"horizon": 0}``
-        turns it off)."""
+        turns it off); ``penalty_area_max``: the most of its robots the laws allow in its
+        own penalty area (``tactics.must_leave``)."""
         self.name, self.n = name, n
         self.free_ball_distance = free_ball_distance
         self.planner_names = planner_names(planners, n, name)
@@ -127,12 +129,19 @@ class Team:
         self.controller = WheelSpeedController(**ctrl)
         self.guard_config = GuardConfig.for_robot(robot, **(guard or {}))
         self._guard_vector = self.guard_config.vector()
+        self._free = np.zeros(n, dtype=np.bool_)  # the compiled guard's robots let go
         # the keep-out box the planners keep the field robots out of (front, half width)
         groups = list(self._groups.values())
         self._keep_out = keep_out_box(groups[0][0].config, 1)[1:] if groups else (math.inf, 0.0)
         self.roles = RoleKeeper(n, fixed=None if roles is None else list(roles))
         self.tactics = Tactics(
-            pitch, robot.radius, ball_radius, ball_rolling_resistance, robot.max_speed, strike
+            pitch,
+            robot.radius,
+            ball_radius,
+            ball_rolling_resistance,
+            robot.max_speed,
+            strike,
+            penalty_area_max,
         )
         self.robot = robot
         self.turn_rate = 2 * robot.max_speed / robot.axle_length
@@ -517,26 +526,34 @@ class Team:
         robot striking (``run_in`` > 0 m) may push the opponents contesting the ball, as
         its path may (:meth:`_contest`); what the guard commands instead never takes a
         robot into the keep-out box its planner keeps it out of (``keep`` (n,): the box's
-        side, 0 for none, as planned)."""
+        side, 0 for none, as planned); and a robot where staying is a penalty kick is not
+        guarded (``tactics.must_leave``)."""
         cfg = self.guard_config
         if not cfg.on or self.n == 0:
             return wheels
         striking = np.zeros(self.n) if run_in is None else run_in
         boxes = np.zeros(self.n, dtype=np.intp) if keep is None else keep
         front, half = self._keep_out
-        if accel.enabled():
+        if accel.enabled() and self._kernel is not None:
             from planners.guard_kernel import guard_team
 
+            kernel, tp, _ = self._kernel
+            free = self._free
+            kernel.free_robots(own, boxes, float(side), tp, front, half, free)
             pitch = self._pitch
             guard_team(
-                self._guard_vector, wheels, own, others, ball, striking, boxes, float(side),
-                self.CONTEST, pitch.half_length - pitch.goal_area_depth,
+                self._guard_vector, wheels, own, others, ball, striking, boxes, free,
+                float(side), self.CONTEST, pitch.half_length - pitch.goal_area_depth,
                 pitch.goal_area_half_width, front, half,
             )  # fmt: skip
             return wheels
         rows, opp = own.tolist(), others.tolist()
+        limit = self.tactics.crowd_limit
+        free = must_leave(rows, boxes.tolist(), side, self._pitch, limit, front, half)
         near = set(contesting(ball[0], ball[1], opp, -side, self._pitch, self.CONTEST))
         for i in range(self.n):
+            if free[i]:
+                continue
             bodies = [r for j, r in enumerate(rows) if j != i]
             bodies += [r for j, r in enumerate(opp) if not (striking[i] > 0.0 and j in near)]
             box = (float(boxes[i]), front, half)
