@@ -5,10 +5,11 @@ set from five other seeded matches measured with ``scripts/bench_match.py --seed
 1,2,3,4,5`` (README, Benchmarks), with room for the spread between seeds; each is per
 10 minutes of play, so the tests read the same as the benchmark's table. The same bounds
 hold under the ``real`` preset. Measured with the command guard (planners.guard), seeds
-1-5, per 10 minutes: ideal 0 penalty kicks, 1.0 separations, 9.6 own-team and 106
-opponent contacts; real 0.2, 0.2, 11.0 and 141 (before the guard: 0.4 / 0.8 penalty
-kicks, 1.0 / 0.4 separations, 125 / 124 own-team and 304 / 312 opponent contacts). On
-these three seeds: ideal 0, 0.33, 14.7 and 110; real 0, 0.33, 12.0 and 126.
+1-5, per 10 minutes: ideal 0 penalty kicks, 0.6 separations, 9.4 own-team and 111
+opponent contacts; real 0, 0, 15.0 and 138 (without the guard: 0.2 / 0 penalty kicks,
+1.2 / 0.4 separations, 149 / 132 own-team and 313 / 318 opponent contacts; seeds 6-25
+under real: 0.25 penalty kicks a match, 0.2 without the guard). On these three seeds:
+ideal 0, 0.67, 9.3 and 97; real 0.67, 0.33, 13.0 and 139.
 """
 
 from __future__ import annotations
@@ -90,14 +91,14 @@ def test_the_matches_are_full_time(full_matches):
 
 
 def test_penalty_kicks_are_rare(full_matches):
-    # measured: 0 (ideal), 0.2 (real) a match over seeds 1-5; a real team concedes one now and then
+    # measured: 0 a match over seeds 1-5, 0.25 over 6-25 (real); a real team concedes some
     rate = per_10(full_matches, "penalties_conceded")
     print("penalty kicks per 10 min:", rate)
     assert rate <= 1.0
 
 
 def test_separations_are_few(full_matches):
-    # measured: 0.2-1.0 a match (the old team: 34 in one match)
+    # measured: 0-1.0 a match (the old team: 34 in one match)
     rate = per_10(full_matches, "separations")
     print("separations per 10 min:", rate)
     assert rate <= 3.0
@@ -105,8 +106,8 @@ def test_separations_are_few(full_matches):
 
 def test_robot_contacts_stay_few(full_matches):
     """Robots keep off each other: the command guard (planners.guard) turns, slows or backs
-    off a robot whose next 0.12 s would sweep its square into another's. Measured 9.6-14.7
-    own-team and 106-141 opponent episodes per 10 minutes (above); at most 40 and 220,
+    off a robot whose next 0.12 s would sweep its square into another's. Measured 9.3-15.0
+    own-team and 97-139 opponent episodes per 10 minutes (above); at most 40 and 220,
     where the team before the guard had 124-151 and 304-337 (and the team before the
     team-play work, a293fcf, 374 own-team and 684 in all, counted as the statistic
     counts them)."""
