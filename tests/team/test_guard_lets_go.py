@@ -61,10 +61,15 @@ def _drive_out(blue, keep, mover, seconds, compiled, aside=AHEAD[1]):
     return np.array(xs), world
 
 
-@pytest.mark.parametrize("compiled", [False, True])
-def test_a_robot_in_its_own_goal_area_pushes_its_way_out(compiled):
-    if compiled and not accel.available():
+@pytest.fixture(params=[False, True], ids=["python", "compiled"])
+def compiled(request) -> bool:
+    """Both of the team guard's code paths."""
+    if request.param and not accel.available():
         pytest.skip("numba is not installed")
+    return request.param
+
+
+def test_a_robot_in_its_own_goal_area_pushes_its_way_out(compiled):
     world = World.from_config("middle", blue=2, yellow=1)
     p, rules = world.pitch, world.league.rules
     hl = p.half_length
@@ -80,10 +85,7 @@ def test_a_robot_in_its_own_goal_area_pushes_its_way_out(compiled):
     assert xs[-1] > 0.2 - 0.08 + 0.075  # it never reached the opponent's place
 
 
-@pytest.mark.parametrize("compiled", [False, True])
 def test_a_fourth_robot_in_the_penalty_area_is_not_held_in_it(compiled):
-    if compiled and not accel.available():
-        pytest.skip("numba is not installed")
     world = World.from_config("middle", blue=4, yellow=1)
     p, rules = world.pitch, world.league.rules
     hl, front = p.half_length, p.half_length - p.penalty_area_depth
