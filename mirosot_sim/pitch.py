@@ -142,6 +142,21 @@ class Pitch:
             inside = inside | ((dx >= 0) & (u * u + w * w <= 1.0))
         return inside
 
+    def in_penalty_area_grown(self, xy: np.ndarray, side: int, grow: float) -> np.ndarray:
+        """The penalty area as the referee counts robots in it (rectangle, arc, and the
+        goal behind them) grown by ``grow`` m: a robot whose centre is outside it has its
+        whole body (half-size ``grow``) out of the area."""
+        xy = np.asarray(xy, dtype=float)
+        u = xy[..., 0] * side  # towards the goal
+        y = xy[..., 1]
+        front = self.half_length - self.penalty_area_depth
+        inside = (u >= front - grow) & (np.abs(y) <= self.penalty_area_half_width + grow)
+        if self.penalty_arc_depth > 0 and self.penalty_arc_half_width > 0:
+            a = (front - u) / (self.penalty_arc_depth + grow)
+            b = y / (self.penalty_arc_half_width + grow)
+            inside = inside | ((u <= front) & (a * a + b * b <= 1.0))
+        return inside
+
     def in_goal(self, xy: np.ndarray, side: int, radius: float = 0.0) -> np.ndarray:
         """Whole circles of ``radius`` past the goal line within the mouth (a goal, Law 10)."""
         xy = np.asarray(xy, dtype=float)

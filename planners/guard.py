@@ -57,20 +57,25 @@ class GuardConfig:
         return self.horizon > 0.0
 
     @classmethod
+    def of(cls, **params) -> GuardConfig:
+        """The config of ``params``, an unknown key named."""
+        names = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(params) - names)
+        if unknown:
+            raise ValueError(f"unknown guard parameter(s) {unknown}; valid: {sorted(names)}")
+        return cls(**params)
+
+    @classmethod
     def for_robot(cls, robot, **overrides) -> GuardConfig:
         """The guard of a robot spec (``mirosot_sim.physics.drive.RobotSpec``) with
         ``overrides`` of its other parameters."""
-        names = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(overrides) - names)
-        if unknown:
-            raise ValueError(f"unknown guard parameter(s) {unknown}; valid: {sorted(names)}")
         spec = dict(
             body_size=robot.size,
             wheel_radius=robot.wheel_radius,
             axle_length=robot.axle_length,
             max_accel=robot.max_accel,
         )
-        return cls(**{**spec, **overrides})
+        return cls.of(**{**spec, **overrides})
 
     def vector(self) -> np.ndarray:
         """The compiled guard's parameter vector (``guard_kernel``), read-only."""
@@ -212,11 +217,7 @@ class CommandGuard:
     :class:`GuardConfig`."""
 
     def __init__(self, **params: float) -> None:
-        names = {f.name for f in dataclasses.fields(GuardConfig)}
-        unknown = sorted(set(params) - names)
-        if unknown:
-            raise ValueError(f"unknown guard parameter(s) {unknown}; valid: {sorted(names)}")
-        self.config = GuardConfig(**params)
+        self.config = GuardConfig.of(**params)
         self._vector = self.config.vector()
 
     @classmethod

@@ -54,16 +54,17 @@ from mirosot_sim.scenarios.stats import mean_ci, wilson  # noqa: E402
 from mirosot_sim.scenarios.strike import WALL_KINDS  # noqa: E402
 from planners import accel, list_planners  # noqa: E402
 
-_RUNNERS: dict[tuple[str, str, bool], StrikeRunner] = {}
+_RUNNERS: dict[tuple[str, str, bool, bool], StrikeRunner] = {}
 
 
 def _run(job):
     spec, family, seed, preset, warm, guard = job
-    runner = _RUNNERS.get((spec.label, preset, warm))
+    key = (spec.label, preset, warm, guard)
+    runner = _RUNNERS.get(key)
     if runner is None:
         off = None if guard else {"horizon": 0.0}
         runner = StrikeRunner(spec.name, spec.kwargs, preset=preset, warm=warm, guard=off)
-        _RUNNERS[(spec.label, preset, warm)] = runner
+        _RUNNERS[key] = runner
     scene = strike_scenes(1, family, first_seed=seed)[0]
     # a result is named by its configuration: two of one planner are two rows
     return dataclasses.replace(runner.run(scene), planner=spec.label), _kind(scene)

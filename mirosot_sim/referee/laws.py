@@ -64,18 +64,9 @@ def goal_kick_spot(pitch: Pitch, side: int, ball_y: float) -> np.ndarray:
 
 def in_penalty_area_grown(pitch: Pitch, xy: np.ndarray, side: int, grow: float) -> np.ndarray:
     """The penalty area (rectangle and arc) grown by ``grow`` m: a robot whose centre is
-    outside it has its whole body (half-size ``grow``) out of the area."""
-    xy = np.asarray(xy, dtype=float)
-    hl = pitch.half_length
-    u = xy[..., 0] * side  # towards the goal
-    y = xy[..., 1]
-    front = hl - pitch.penalty_area_depth
-    inside = (u >= front - grow) & (np.abs(y) <= pitch.penalty_area_half_width + grow)
-    if pitch.penalty_arc_depth > 0 and pitch.penalty_arc_half_width > 0:
-        a = (front - u) / (pitch.penalty_arc_depth + grow)
-        b = y / (pitch.penalty_arc_half_width + grow)
-        inside = inside | ((u <= front) & (a * a + b * b <= 1.0))
-    return inside
+    outside it has its whole body (half-size ``grow``) out of the area
+    (:meth:`Pitch.in_penalty_area_grown`)."""
+    return pitch.in_penalty_area_grown(xy, side, grow)
 
 
 def commanded(cmd: np.ndarray) -> np.ndarray:

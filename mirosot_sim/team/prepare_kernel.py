@@ -84,10 +84,11 @@ S_ROLE, S_STALLED, S_BACKING, S_FLIPPED = range(4)
     T_PA_ARC_D,
     T_PA_ARC_HW,
     T_CROWD,
+    T_CROWD_GROW,
     T_AIM_AT,
     T_STRIKE_AT,
     T_LEN,
-) = range(44)
+) = range(45)
 
 HALF_PI = math.pi / 2
 TWO_PI = 2.0 * math.pi
@@ -125,7 +126,7 @@ def team_params(team) -> np.ndarray:
     head[T_BESIDE], head[T_STEP_OUT] = keeper.BESIDE, keeper.STEP_OUT
     head[T_PENALTY_Y] = p.goal_half_width - restarts.PENALTY_POST_GAP
     head[T_PA_ARC_D], head[T_PA_ARC_HW] = p.penalty_arc_depth, p.penalty_arc_half_width
-    head[T_CROWD] = tac.crowd_limit
+    head[T_CROWD], head[T_CROWD_GROW] = tac.crowd_limit, tac.CROWD_COUNT_GROW
     head[T_AIM_AT], head[T_STRIKE_AT] = T_LEN, T_LEN + len(ap)
     out = np.concatenate([head, ap, cp])
     out.flags.writeable = False
@@ -212,7 +213,8 @@ def _assign(cost, depth, codes, striker, n, tp):
 
 @_jit
 def _in_penalty_area(u, y, tp, grow):
-    """tactics.in_penalty_area on the team's vector."""
+    """Pitch.in_penalty_area_grown of a centre ``u`` m towards its own goal, ``y`` m
+    across, on the team's vector."""
     front = tp[T_HL] - tp[T_PA_DEPTH]
     if u >= front - grow:
         return abs(y) <= tp[T_PA_HW] + grow
@@ -229,7 +231,7 @@ def free_robots(own, keep, side, tp, front, half, out):
     n = own.shape[0]
     total = 0
     for i in range(n):
-        inside = _in_penalty_area(side * own[i, 0], own[i, 1], tp, 0.01)  # CROWD_COUNT_GROW
+        inside = _in_penalty_area(side * own[i, 0], own[i, 1], tp, tp[T_CROWD_GROW])
         out[i] = inside
         total += 1 if inside else 0
     crowded = total > tp[T_CROWD]

@@ -361,26 +361,6 @@ class Tactics:
         )
 
 
-def in_penalty_area(
-    u: float,
-    y: float,
-    front: float,
-    half_width: float,
-    arc_depth: float,
-    arc_half: float,
-    grow: float,
-) -> bool:
-    """Whether a centre ``u`` m towards its own goal from the centre line (and ``y`` m
-    across) is in the penalty area (rectangle from ``front``, arc, goal) grown by ``grow``
-    m, as the referee counts it."""
-    if u >= front - grow:
-        return abs(y) <= half_width + grow
-    if arc_depth <= 0.0 or arc_half <= 0.0:
-        return False
-    a, b = (front - u) / (arc_depth + grow), y / (arc_half + grow)
-    return a * a + b * b <= 1.0
-
-
 def must_leave(
     rows, keep, side: int, pitch: Pitch, limit: int, front: float, half: float
 ) -> list[bool]:
@@ -389,14 +369,8 @@ def must_leave(
     own goal area's keep-out box (``front``, ``half`` m), or in its own penalty area while
     more of the team than ``limit`` stand in it. Staying there is a penalty kick, so each
     drives out as its path says, pushing through whoever is in the way if it must."""
-    area = (
-        pitch.half_length - pitch.penalty_area_depth,
-        pitch.penalty_area_half_width,
-        pitch.penalty_arc_depth,
-        pitch.penalty_arc_half_width,
-    )
-    grow = Tactics.CROWD_COUNT_GROW
-    inside = [in_penalty_area(side * r[0], r[1], *area, grow) for r in rows]
+    xy = np.array([r[:2] for r in rows], dtype=float).reshape(-1, 2)
+    inside = pitch.in_penalty_area_grown(xy, side, Tactics.CROWD_COUNT_GROW).tolist()
     crowded = sum(inside) > limit
     out = []
     for r, k, pen in zip(rows, keep, inside, strict=True):

@@ -14,7 +14,6 @@ from mirosot_sim.physics import World
 from mirosot_sim.referee.laws import in_penalty_area_grown
 from mirosot_sim.team import Team
 from mirosot_sim.team.striking import strike_config
-from mirosot_sim.team.tactics import Tactics, in_penalty_area
 from planners import accel
 
 OUT = 30.0  # rad/s on both wheels: 0.75 m/s forwards
@@ -101,21 +100,19 @@ def test_a_fourth_robot_in_the_penalty_area_is_not_held_in_it(compiled):
     assert xs.min() > front + 0.06 - 0.08 + 0.075
 
 
+@pytest.mark.skipif(not accel.available(), reason="numba is not installed")
 def test_the_teams_penalty_area_is_the_referees():
+    from mirosot_sim.team.prepare_kernel import _in_penalty_area
+
     world = World.from_config("middle", blue=1, yellow=0)
     p = world.pitch
+    tp = _team(world, 1, True)._kernel[1]
     rng = np.random.default_rng(5)
     xy = rng.uniform([0.5, -0.6], [1.2, 0.6], (4000, 2))
-    area = (
-        p.half_length - p.penalty_area_depth,
-        p.penalty_area_half_width,
-        p.penalty_arc_depth,
-        p.penalty_arc_half_width,
-    )
     for side in (1, -1):
         pts = xy * [side, 1]
         ref = in_penalty_area_grown(p, pts, side, 0.0)
-        ours = [in_penalty_area(side * x, y, *area, 0.0) for x, y in pts]
+        ours = [_in_penalty_area(side * x, y, tp, 0.0) for x, y in pts]
         assert ref.sum() > 400 and (~ref).sum() > 400
         assert list(ref) == ours
 
@@ -142,4 +139,3 @@ def test_the_compiled_release_is_the_reference():
         assert list(got) == want
         hits += int(got.any())
     assert hits > 300
-    assert Tactics.CROWD_COUNT_GROW == 0.01  # the kernel's figure
